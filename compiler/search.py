@@ -14,7 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from compiler import constraints
-from compiler.bodies import near_seam
+from compiler.bodies import clearances, near_seam
 from compiler.path import ORIENT_LENGTH, PathSamples
 from compiler.records import Failure
 from compiler.torch import rot_z
@@ -120,6 +120,7 @@ class KnotSearch:
     valid: np.ndarray | None = None  # (M, K, B)
     branches: np.ndarray | None = None  # (B,) branch numbers kept
     score: np.ndarray | None = None  # (M, K, B), UNREACHABLE where not valid
+    collisions_measured: bool = False  # the states that collide are taken out (UNREACHABLE) already
 
 
 def knot_search(samples: PathSamples, settings) -> KnotSearch:
@@ -324,6 +325,7 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
             if scene is not None else {})
     for batch in _batches(paths, cell, score_fn, stats):
         t0 = time.perf_counter()
+        searches = {pm.index: search for pm, search in batch}
         found = {pm.index: candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, stats=stats,
                                       search=search) for pm, search in batch if not pm.failures}
         stats["search_s"] += time.perf_counter() - t0
@@ -336,7 +338,15 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
                 solutions.append(None)
                 continue
             chosen, first_failures = None, None
-            for k, cand in enumerate(found[pm.index]):
+            queue, tried, repairs = list(found[pm.index]), set(), 0
+            k = -1
+            while queue:
+                cand = queue.pop(0)
+                key = (cand.branch, cand.phi.tobytes())
+                if key in tried:
+                    continue
+                tried.add(key)
+                k += 1
                 if k == 0 and pm.index in ahead and np.array_equal(ahead[pm.index][0], q_prev):
                     _, q, poses, table = ahead.pop(pm.index)  # solved with this very q_prev: the same numbers
                 else:
@@ -354,6 +364,16 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
                     break
                 if first_failures is None:
                     first_failures = fails
+                if (repairs < MAX_COLLISION_REPAIRS and searches.get(pm.index) is not None
+                        and _forbid_colliding_turns(searches[pm.index], cand, values, settings, scene,
+                                                        near.get(pm.index))):
+                    # the turn profile drove the torch or the arm into something: search again without
+                    # the knot states it collided at (lazy collision checking: only turns that were tried)
+                    repairs += 1
+                    t0 = time.perf_counter()
+                    queue = candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, stats=stats,
+                                       search=searches[pm.index])
+                    stats["search_s"] += time.perf_counter() - t0
             if chosen is None:
                 failures.extend(first_failures or _no_configuration(pm, cell, scene, near.get(pm.index)))
                 solutions.append(None)
@@ -364,6 +384,44 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
             solutions.append(Solution(*chosen, speeds, accels))
             q_prev = chosen[1][-1]
     return solutions, failures
+
+
+MAX_COLLISION_REPAIRS = 6  # searches again per path after a turn profile collided
+
+
+def _forbid_colliding_turns(search: KnotSearch, cand: Candidate, values: dict, settings, scene, near) -> bool:
+    """After `cand` failed a clearance check: take out of the knot search every (knot, turn, branch)
+    state that collides (measured at every knot the first time, so the DP no longer offers a turn
+    that collides at a knot), and the states `cand` used next to the samples where it failed (a
+    collision between knots). False when no clearance failed or the torch may not turn."""
+    if len(search.grid) < 2 or search.score is None or scene is None:
+        return False
+    bad = np.zeros(len(cand.phi), dtype=bool)
+    for name in ("torch_clearance", "link_clearance"):
+        if name in values:
+            with np.errstate(invalid="ignore"):
+                bad |= values[name] < settings.threshold(name)
+    b_index = np.flatnonzero(search.branches == cand.branch)
+    if not bad.any() or not len(b_index):
+        return False
+    if not search.collisions_measured:
+        search.collisions_measured = True
+        m_n, k_n, nb = search.valid.shape
+        states = np.flatnonzero(search.valid.reshape(-1))
+        if len(states):
+            q = search.q.reshape(-1, 6)[states]
+            knot_of_state = states // (k_n * nb)
+            tip_free = (np.zeros(len(search.knots), dtype=bool) if near is None else near[search.knots])[knot_of_state]
+            found = clearances(scene, q, tip_free)
+            hits = ((found.torch < settings.threshold("torch_clearance"))
+                    | (found.links < settings.threshold("link_clearance")))
+            search.score.reshape(-1)[states[hits]] = UNREACHABLE
+    samples = np.flatnonzero(bad)
+    m = np.clip(np.searchsorted(search.knots, samples, side="right") - 1, 0, len(search.knots) - 1)
+    knots = np.unique(np.concatenate([m, np.minimum(m + 1, len(search.knots) - 1)]))
+    turns = np.abs(search.grid[None, :] - cand.phi[search.knots[knots]][:, None]).argmin(axis=1)
+    search.score[knots, turns, b_index[0]] = UNREACHABLE
+    return True
 
 
 def _check(pm, robot, settings, q, table, weld_mask=None, scene=None, near=None):

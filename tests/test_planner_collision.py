@@ -241,3 +241,59 @@ def test_a_cell_without_torch_bodies_still_checks_a_conservative_torch(tmp_path)
     with pytest.raises(PlanningError) as info:
         cad2robot.plan(program, cad2robot.load_cell(path=cell_file, torch={"work_angle_deg": -45, "turn_deg": 0}))
     assert any(f.check == "torch_clearance" and "layer WEB" in f.message for f in info.value.failures)
+
+
+def torch_box_clearance_mm(planned, lo_mm, hi_mm) -> float:
+    """Smallest distance (mm) between the torch's capsules (flange to nozzle, not the exempt wire) and
+    an axis-aligned box of the work object frame, over the whole trajectory: points every 2 mm on each
+    capsule's centre line placed by pinocchio, their plain distance to the box, minus the radius."""
+    cell, robot = planned.cell, planned.robot
+    model, frame = pinmodel.build_model(robot)
+    flange = pinmodel.fk(model, frame, planned.trajectory.q)
+    inv = np.linalg.inv(cell.wobj)
+    lo, hi = np.asarray(lo_mm) * 1e-3, np.asarray(hi_mm) * 1e-3
+    worst = np.inf
+    for body in cell.torch_bodies[:-1]:
+        n = max(2, int(np.linalg.norm(body.end_m - body.start_m) / 0.002) + 1)
+        for t in np.linspace(0.0, 1.0, n):
+            point = body.start_m + t * (body.end_m - body.start_m)
+            world = flange[:, :3, :3] @ point + flange[:, :3, 3]
+            local = world @ inv[:3, :3].T + inv[:3, 3]
+            gap = np.linalg.norm(local - np.clip(local, lo, hi), axis=1)
+            worst = min(worst, float(gap.min()) - body.radius_m)
+    return worst * 1000.0
+
+
+def test_the_turn_search_turns_the_torch_away_from_a_clamp_instead_of_failing(tmp_path):
+    # a clamp where the swan-neck torch's body sits at the turn the margins prefer: a turn that
+    # collides is not a candidate, so the search finds one that clears it
+    dxf = DxfWriter()
+    weld, air = dxf.layer(SEAM_A), dxf.layer(AIR)
+    dxf.line(air, (60, 200, 30), (60, 200, 0))
+    dxf.line(weld, (60, 200, 0), (300, 200, 0))
+    dxf.line(air, (300, 200, 0), (300, 200, 30))
+    drawing = tmp_path / "line.dxf"
+    drawing.write_text(dxf.text(), encoding="ascii")
+    from support import REPO
+
+    default = (REPO / "compiler" / "data" / "cells" / "irb1400.toml").read_text(encoding="utf-8")
+    lo, hi = (100.0, 110.0, 100.0), (220.0, 160.0, 200.0)
+    cell_file = tmp_path / "clamp.toml"
+    cell_file.write_text(default + f'''
+[[fixtures]]
+name = "clamp"
+kind = "box"
+min_mm = {list(lo)}
+max_mm = {list(hi)}
+''', encoding="utf-8")
+    program = cad2robot.load(drawing)
+    free = cad2robot.plan(program, cad2robot.load_cell("irb1400"))
+    assert torch_box_clearance_mm(free, lo, hi) < 0.0  # without the clamp the torch would pass through it
+    planned = cad2robot.plan(program, cad2robot.load_cell(path=cell_file))
+    assert torch_box_clearance_mm(planned, lo, hi) >= 5.0 - 0.5
+    turns = {s.kind: s.max_torch_turn_deg for s in planned.report.segments}
+    assert turns != {s.kind: s.max_torch_turn_deg for s in free.report.segments}
+    # the torch may not turn: the same clamp is refused, naming it
+    with pytest.raises(PlanningError) as info:
+        cad2robot.plan(program, cad2robot.load_cell(path=cell_file, torch={"turn_deg": 0}))
+    assert any("fixture clamp" in f.message for f in info.value.failures)
