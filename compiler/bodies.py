@@ -195,6 +195,11 @@ class Clearances:
     links: np.ndarray  # (N,) links vs workpiece and fixtures, and every self-collision pair
     links_pair: tuple[str, ...]
 
+    def part(self, start: int, stop: int) -> "Clearances":
+        """The samples start..stop-1 (one path of a batch measured together)."""
+        return Clearances(self.torch[start:stop], self.torch_pair[start:stop], self.links[start:stop],
+                          self.links_pair[start:stop])
+
 
 def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.ndarray | None = None,
               seam_stride: int = 1) -> np.ndarray:

@@ -329,7 +329,7 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
         found = {pm.index: candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, stats=stats,
                                       search=search) for pm, search in batch if not pm.failures}
         stats["search_s"] += time.perf_counter() - t0
-        ahead = _first_candidates_ahead(cell, [pm for pm, _ in batch], found, q_prev, margin, stats)
+        ahead = _first_candidates_ahead(cell, [pm for pm, _ in batch], found, q_prev, margin, stats, scene, near)
         for pm, _ in batch:
             if progress is not None:
                 progress(pm.index, total, f"path {pm.index + 1}")
@@ -348,8 +348,9 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
                 tried.add(key)
                 k += 1
                 if k == 0 and pm.index in ahead and np.array_equal(ahead[pm.index][0], q_prev):
-                    _, q, poses, table = ahead.pop(pm.index)  # solved with this very q_prev: the same numbers
+                    _, q, poses, table, clear = ahead.pop(pm.index)  # solved with this very q_prev: the same numbers
                 else:
+                    clear = None
                     q, poses = solve_branch(robot, cell.wobj, cell.tool.tcp, pm.samples, cand, q_prev, stats=stats,
                                             margin=margin)
                     t0 = time.perf_counter()
@@ -357,7 +358,8 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
                     table = constraints.margin_table(robot, np.where(reach[:, None], q, 0.0)) if reach.any() else None
                     stats["margins_s"] += time.perf_counter() - t0
                 t0 = time.perf_counter()
-                fails, values = _check(pm, robot, settings, q, table, scene=scene, near=near.get(pm.index))
+                fails, values = _check(pm, robot, settings, q, table, scene=scene, near=near.get(pm.index),
+                                       clear=clear)
                 stats["checks_s"] += time.perf_counter() - t0
                 if not fails:
                     chosen = (cand, q, poses, values)
@@ -424,10 +426,12 @@ def _forbid_colliding_turns(search: KnotSearch, cand: Candidate, values: dict, s
     return True
 
 
-def _check(pm, robot, settings, q, table, weld_mask=None, scene=None, near=None):
+def _check(pm, robot, settings, q, table, weld_mask=None, scene=None, near=None, clear=None):
     ctx = constraints.PathContext(robot, settings, q, pm.samples.s, pm.samples.speed,
                                   pm.weld_mask if weld_mask is None else weld_mask, margins=table, scene=scene,
                                   near_seam=near)
+    if clear is not None:
+        ctx.cache["clearances"] = clear  # measured with the batch, from these very q
     return constraints.check_path(ctx, pm.locate, pm.group)
 
 
@@ -449,9 +453,11 @@ def _batches(paths, cell, score_fn, stats):
             batch, poses = [], 0
 
 
-def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats) -> dict:
-    """The best candidate of every path of a batch solved and its margins tabled together, as if
-    each path took its best candidate: {index: (q_prev assumed, q, poses, margin table)}. The
+def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats, scene=None, near=None) -> dict:
+    """The best candidate of every path of a batch solved, its margins tabled and its clearances
+    measured together, as if each path took its best candidate: {index: (q_prev assumed, q, poses,
+    margin table, clearances or None)}. One clearance query for the batch: the sequence query's
+    bound holds between any two samples, so the paths' samples can run on from one path to the next. The
     wrist unwrapping depends on where the path before ended, so an entry holds only while its
     assumed q_prev is the real one (the search falls back to solving the path alone)."""
     robot, settings = cell.robot, cell.settings
@@ -462,7 +468,7 @@ def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats) -> dict:
     for (pi, _, _), (q_raw, poses) in zip(jobs, solved):
         q = unwrap_wrist(q_raw, robot.joint_limits, q_prev, margin)
         reach = ~np.isnan(q).any(axis=1)
-        ahead[pi] = (q_prev, q, poses, None)
+        ahead[pi] = (q_prev, q, poses, None, None)
         if reach.any():
             rows.append((pi, np.where(reach[:, None], q, 0.0)))
             # the checks and the report need of sigma_min each segment's smallest value and the values
@@ -480,7 +486,17 @@ def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats) -> dict:
         start = 0
         for pi, r in rows:
             part = {key: value[start : start + len(r)] for key, value in table.items()}
-            ahead[pi] = ahead[pi][:3] + (part,)
+            ahead[pi] = ahead[pi][:3] + (part, None)
+            start += len(r)
+    if rows and scene is not None:
+        t0 = time.perf_counter()
+        tip_free = np.concatenate([models[pi].weld_mask if near.get(pi) is None else near[pi] for pi, _ in rows])
+        measured = clearances(scene, np.concatenate([r for _, r in rows]), tip_free,
+                              sequence=constraints.sequence_threshold(settings))
+        stats["checks_s"] += time.perf_counter() - t0
+        start = 0
+        for pi, r in rows:
+            ahead[pi] = ahead[pi][:4] + (measured.part(start, start + len(r)),)
             start += len(r)
     return ahead
 

@@ -60,9 +60,8 @@ class PathContext:
 
             near = self.weld_mask if self.near_seam is None else self.near_seam
             # the samples of one path in order: the sequence query may skip what is provably clear
-            threshold = max(self.settings.threshold("torch_clearance"), self.settings.threshold("link_clearance"))
             self.cache["clearances"] = clearances(self.scene, self.q_or_zero, near,
-                                                  sequence=threshold if self.sequence else None)
+                                                  sequence=sequence_threshold(self.settings) if self.sequence else None)
         return self.cache["clearances"]
 
 
@@ -216,6 +215,12 @@ def message(location: Location | None, what: str, value, threshold, unit: str, h
             text = f"{what} is {value:.3g}{u}, below the threshold {threshold:.3g}{u}"
     where = location.where if location is not None else ""
     return f"{where}: {text} ({hint})" if where else f"{text} ({hint})"
+
+
+def sequence_threshold(settings: PlanSettings) -> float:
+    """m: clearances the sequence query measures exactly (the largest clearance threshold); above it
+    a value may be a lower bound."""
+    return max(settings.threshold("torch_clearance"), settings.threshold("link_clearance"))
 
 
 def runs(mask: np.ndarray, groups=None) -> list[tuple[int, int]]:
