@@ -82,7 +82,12 @@ def link_bodies(robot) -> list[Body]:
 
 def place(robot, bodies, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Capsule end points (N, B, 3) x 2 in the base frame at joint vectors q (N, 6)."""
-    frames = robot.link_frames(q)[:, [b.frame for b in bodies]]  # (N, B, 4, 4)
+    return place_frames(robot.link_frames(q), bodies)
+
+
+def place_frames(link_frames: np.ndarray, bodies) -> tuple[np.ndarray, np.ndarray]:
+    """`place` from the link frames (N, 8, 4, 4) of `Robot.link_frames`, worked out already."""
+    frames = link_frames[:, [b.frame for b in bodies]]  # (N, B, 4, 4)
     ends = np.stack([np.stack([b.p0 for b in bodies]), np.stack([b.p1 for b in bodies])], axis=2)  # (B, 3, 2)
     placed = frames[..., :3, :3] @ ends + frames[..., :3, 3, None]  # one matmul for both ends: (N, B, 3, 2)
     return placed[..., 0], placed[..., 1]
@@ -222,16 +227,17 @@ def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.nda
 FAR_M = 1000.0  # where an exempt tip is put for the query: no obstacle is near it there
 
 
-def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequence: float | None = None) -> Clearances:
+def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequence: float | None = None,
+               placed: tuple[np.ndarray, np.ndarray] | None = None) -> Clearances:
     """Clearances of the bodies at joint vectors q (N, 6). Where `near_seam` (N,) holds, the torch's
     exempt tip is not measured: it may touch the work there (and the table the work lies on, when
     the part's thickness is not drawn).
 
     `sequence` (m): q are consecutive samples of one path; samples a displacement bound proves at
     least this clear are not measured exactly (compiler.collision's sequence query), so a value
-    above it may be a lower bound."""
+    above it may be a lower bound. `placed`: the bodies' end points at q (`place`), when known."""
     n, nb = len(q), len(scene.bodies)
-    a, b = scene.place(q)
+    a, b = scene.place(q) if placed is None else placed
     d = np.full((n, nb), np.inf)
     which = np.full((n, nb), -1, dtype=np.int64)
     if scene.world is not None:

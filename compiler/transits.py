@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from compiler import constraints
-from compiler.bodies import clearances
+from compiler.bodies import clearances, place_frames
 from compiler.program import Target
 from compiler.records import Failure, Location
 
@@ -55,21 +55,31 @@ TRAVEL_SLACK_M = 0.05  # what the other joints may change of a point's distance 
 MAX_SPLITS = 8  # halvings of a coarse step (2 deg / 256) before a stretch counts as colliding
 
 
-def _travel(scene, q: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """(M - 1,): how far any capsule axis point can move between consecutive samples of a joint move.
+def _measure(cell, scene, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """At joint vectors q (M, 6): (M,) the smaller of the two clearance margins (m, < 0: too close),
+    and (M, 6) how far any capsule end point is from each joint's axis origin (0 for joints that do
+    not move it): what `_travel` needs. The link frames are worked out once for both."""
+    frames = scene.robot.link_frames(q)  # (M, 8, 4, 4)
+    a, b = place_frames(frames, scene.bodies)
+    c = clearances(scene, q, np.zeros(len(q), dtype=bool), placed=(a, b))
+    settings = cell.settings
+    margin = np.minimum(c.torch - settings.threshold("torch_clearance"), c.links - settings.threshold("link_clearance"))
+    origins = frames[:, 1:7, :3, 3]  # (M, 6, 3): a point on each joint axis
+    body_frames = np.array([body.frame for body in scene.bodies])
+    ends = np.concatenate([a, b], axis=1)  # (M, 2B, 3)
+    moved_by = np.concatenate([body_frames, body_frames])[None, :] >= np.arange(1, 7)[:, None]  # (6, 2B)
+    reach = np.linalg.norm(ends[:, None, :, :] - origins[:, :, None, :], axis=3)  # (M, 6, 2B)
+    return margin, np.where(moved_by[None], reach, 0.0).max(axis=2)
+
+
+def _travel(q_a, q_b, reach_a, reach_b) -> np.ndarray:
+    """(K,): how far any capsule axis point can move on the joint-space line q_a -> q_b (K, 6).
 
     Joint j turning by dq moves a point at distance R from its axis by R dq along an arc, so a point
     travels at most sum_j |dq_j| R_j (docs/collision.md section 4). R_j is bounded by the distance
-    to joint j's origin at either end, plus TRAVEL_SLACK_M for what the other joints change of it
-    within one coarse step."""
-    origins = scene.robot.link_frames(q)[:, 1:7, :3, 3]  # (M, 6, 3): a point on each joint axis
-    frames = np.array([b.frame for b in scene.bodies])
-    ends = np.concatenate([a, b], axis=1)  # (M, 2B, 3)
-    moved_by = np.concatenate([frames, frames])[None, :] >= np.arange(1, 7)[:, None]  # (6, 2B)
-    reach = np.linalg.norm(ends[:, None, :, :] - origins[:, :, None, :], axis=3)  # (M, 6, 2B)
-    reach = np.where(moved_by[None], reach, 0.0).max(axis=2)  # (M, 6)
-    radius = np.maximum(reach[:-1], reach[1:]) + TRAVEL_SLACK_M
-    return (np.abs(np.diff(q, axis=0)) * radius).sum(axis=1)
+    to joint j's origin at either end (`_measure`), plus TRAVEL_SLACK_M for what the other joints
+    change of it within one coarse step."""
+    return (np.abs(q_b - q_a) * (np.maximum(reach_a, reach_b) + TRAVEL_SLACK_M)).sum(axis=1)
 
 
 def _line_collides(cell, scene, q_a, q_b) -> bool:
@@ -82,31 +92,33 @@ def _lines_collide(cell, scene, moves) -> np.ndarray:
     Coarse stretches first; a stretch is clear when its end clearances exceed the travel bound by the
     threshold (clearance changes no faster than the points move), otherwise it is halved until it is
     proven clear or a sample is found too close (fail closed after MAX_SPLITS halvings). All moves
-    are worked on together: one clearance query per round, not one per move."""
-    settings = cell.settings
-    parts, owner = [], []
+    are worked on together: one clearance query per round, and each joint vector is measured once
+    (a halved stretch keeps its ends' values: only the middles are new)."""
+    points, owner, first = [], [], []
     for k, (q_a, q_b) in enumerate(moves):
         steps = max(1, int(math.ceil(float(np.abs(q_b - q_a).max()) / COARSE_RAD)))
-        q = q_a + (q_b - q_a) * np.linspace(0.0, 1.0, steps + 1)[:, None]
-        parts.append(np.stack([q[:-1], q[1:]], axis=1))
+        start = sum(len(p) for p in points)
+        points.append(q_a + (q_b - q_a) * np.linspace(0.0, 1.0, steps + 1)[:, None])
+        first.append(start + np.arange(steps))
         owner.append(np.full(steps, k))
-    stretches, owner = np.concatenate(parts), np.concatenate(owner)  # (K, 2, 6), (K,)
+    q = np.concatenate(points)
+    margin, reach = _measure(cell, scene, q)
+    i, owner = np.concatenate(first), np.concatenate(owner)
+    # each stretch: its two ends' joint vectors, margins and reaches
+    qa, qb, ma, mb, ra, rb = q[i], q[i + 1], margin[i], margin[i + 1], reach[i], reach[i + 1]
     collides = np.zeros(len(moves), dtype=bool)
     for _ in range(MAX_SPLITS + 1):
-        ends = stretches.reshape(-1, 6)
-        c = clearances(scene, ends, np.zeros(len(ends), dtype=bool))
-        margin = np.minimum(c.torch - settings.threshold("torch_clearance"),
-                            c.links - settings.threshold("link_clearance")).reshape(-1, 2)
-        collides[owner[(margin < 0.0).any(axis=1)]] = True
-        a, b = scene.place(ends)
-        travel = _travel(scene, ends, a, b)[0::2]  # each stretch's own two ends
-        unsure = (0.5 * (margin[:, 0] + margin[:, 1] - travel) < 0.0) & ~collides[owner]
+        collides[owner[(ma < 0.0) | (mb < 0.0)]] = True
+        unsure = (0.5 * (ma + mb - _travel(qa, qb, ra, rb)) < 0.0) & ~collides[owner]
         if not unsure.any():
             return collides
-        left, right = stretches[unsure, 0], stretches[unsure, 1]
-        middle = 0.5 * (left + right)
-        stretches = np.concatenate([np.stack([left, middle], axis=1), np.stack([middle, right], axis=1)])
-        owner = np.concatenate([owner[unsure], owner[unsure]])
+        qa, qb, ma, mb, ra, rb, owner = (x[unsure] for x in (qa, qb, ma, mb, ra, rb, owner))
+        qm = 0.5 * (qa + qb)
+        mm, rm = _measure(cell, scene, qm)
+        qa, qb = np.concatenate([qa, qm]), np.concatenate([qm, qb])
+        ma, mb = np.concatenate([ma, mm]), np.concatenate([mm, mb])
+        ra, rb = np.concatenate([ra, rm]), np.concatenate([rm, rb])
+        owner = np.concatenate([owner, owner])
     collides[owner] = True
     return collides
 
