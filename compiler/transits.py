@@ -20,7 +20,8 @@ from compiler.records import Failure, Location
 STEP_RAD = math.radians(0.25)  # joint step between collision samples along a joint move
 LIFT_STEP_M = 0.020  # via targets this far apart on the way up and down: joint moves between them stay near the line
 RAISES_M = np.array([0.0, 0.05, 0.10, 0.15, 0.25, 0.35])  # further tries cross this much higher (small arms reach less)
-OMPL_SECONDS = 2.0  # time the sampling planner may take for one move
+OMPL_STATE_CHECKS = 3000  # validity checks the sampling planner may spend on one move (about 1 ms each)
+OMPL_SEED = 1  # OMPL's random numbers: one drawing, one program
 
 
 @dataclass(frozen=True, eq=False)
@@ -236,9 +237,22 @@ def sampling_planner_available() -> bool:
     return True
 
 
+def _seed_ompl(ou) -> None:
+    """OMPL's random numbers from a fixed seed, so that one compile gives the same program every run
+    (OMPL takes the seed only before its first random number: once per process)."""
+    global _OMPL_SEEDED
+    if not _OMPL_SEEDED:
+        ou.RNG.setSeed(OMPL_SEED)
+        _OMPL_SEEDED = True
+
+
+_OMPL_SEEDED = False
+
+
 def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | None:
-    """Via joint vectors from OMPL's RRT-Connect (path simplified), every leg checked again; None when
-    OMPL is not installed or finds nothing in OMPL_SECONDS."""
+    """Via joint vectors from OMPL's RRT-Connect, shortcut, every leg checked again; None when OMPL
+    is not installed or finds nothing within OMPL_STATE_CHECKS validity checks (a budget counted in
+    checks, not seconds: the same drawing gets the same program on a busy machine)."""
     try:
         from ompl import base as ob
         from ompl import geometric as og
@@ -247,6 +261,7 @@ def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | None:
         return None
     if hasattr(ou, "setLogLevel") and hasattr(ou, "LogLevel"):
         ou.setLogLevel(ou.LogLevel.LOG_NONE)
+    _seed_ompl(ou)
     robot = cell.robot
     space = ob.RealVectorStateSpace(6)
     bounds = ob.RealVectorBounds(6)
@@ -256,8 +271,10 @@ def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | None:
         bounds.setHigh(axis, float(hi - margin))
     space.setBounds(bounds)
     setup = og.SimpleSetup(space)
+    checks = [0]
 
     def valid(state) -> bool:
+        checks[0] += 1
         q = np.array([state[i] for i in range(6)])
         return not _worst(cell, scene, q[None])[0]
 
@@ -269,15 +286,29 @@ def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | None:
     info = setup.getSpaceInformation()
     info.setStateValidityCheckingResolution(STEP_RAD / max(space.getMaximumExtent(), 1e-9))
     setup.setPlanner(og.RRTConnect(info))
-    if not setup.solve(OMPL_SECONDS) or not setup.haveExactSolutionPath():
+    setup.solve(ob.PlannerTerminationCondition(lambda: checks[0] >= OMPL_STATE_CHECKS))
+    if not setup.haveExactSolutionPath():
         return None
-    setup.simplifySolution(OMPL_SECONDS / 2)
     path = setup.getSolutionPath()
     states = [np.array([path.getState(k)[i] for i in range(6)]) for k in range(path.getStateCount())]
-    chain = [q_a] + states[1:-1] + [q_b]
-    if any(_line_collides(cell, scene, a, b) for a, b in zip(chain[:-1], chain[1:])):
-        return None
-    return states[1:-1]
+    chain = _shortcut(cell, scene, [np.asarray(q_a, dtype=float)] + states[1:-1] + [np.asarray(q_b, dtype=float)])
+    return None if chain is None else chain[1:-1]
+
+
+def _shortcut(cell, scene, chain: list[np.ndarray]) -> list[np.ndarray] | None:
+    """The chain with the via states a direct joint move can skip left out: from each kept state to the
+    farthest later one whose joint move `_lines_collide` proves clear. None when not even the next
+    state is (the sampling planner's checks are samples; ours are the proof)."""
+    out, i = [chain[0]], 0
+    while i < len(chain) - 1:
+        later = list(range(len(chain) - 1, i, -1))
+        collides = _lines_collide(cell, scene, [(chain[i], chain[j]) for j in later])
+        reach = next((j for j, hit in zip(later, collides) if not hit), None)
+        if reach is None:
+            return None
+        out.append(chain[reach])
+        i = reach
+    return out
 
 
 def plan_transits(cell, scene, program, ends: list[tuple[Target, Target, str, int | None]]) -> tuple[list, list]:
