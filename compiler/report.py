@@ -70,7 +70,9 @@ def segment_table(report: PlanReport) -> str:
     header = ("path", "seg", "kind", "length mm", "time s", *(c.table[0] for c in shown), "config")
     rows = []
     for s in report.segments:
-        cells = [format(s.columns[c.report_key] * c.table[2], c.table[1]) for c in shown]
+        # a clearance without its closest pair was only bounded (proven at least this far, not measured)
+        cells = [(">=" if c.detail_key is not None and not s.columns.get(c.detail_key) else "")
+                 + format(s.columns[c.report_key] * c.table[2], c.table[1]) for c in shown]
         rows.append((str(s.path), "-" if s.segment is None else str(s.segment), s.kind,
                      f"{s.length_mm:.1f}", f"{s.duration_s:.2f}", *cells, s.config))
     widths = [max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(header)]
