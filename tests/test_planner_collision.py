@@ -8,6 +8,8 @@ faces it crosses over the whole 4 ms trajectory.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -297,3 +299,17 @@ max_mm = {list(hi)}
     with pytest.raises(PlanningError) as info:
         cad2robot.plan(program, cad2robot.load_cell(path=cell_file, torch={"turn_deg": 0}))
     assert any("fixture clamp" in f.message for f in info.value.failures)
+
+
+def test_check_table_marks_a_bounded_clearance(tmp_path):
+    from compiler.report import segment_table
+
+    planned = cad2robot.plan(cad2robot.load(t_joint(tmp_path)), cad2robot.load_cell("irb1400"))
+    segments = list(planned.report.segments)
+    named = segments[0]
+    # the same segment as if its clearance had only been bounded: no closest pair
+    bounded = dataclasses.replace(named, columns={**named.columns, "torch_closest": ""})
+    report = dataclasses.replace(planned.report, segments=(named, bounded))
+    rows = segment_table(report).splitlines()[1:3]
+    value = format(named.columns["min_torch_clearance_mm"], ".0f")
+    assert f" {value} " in rows[0] and f" >={value} " in rows[1]
