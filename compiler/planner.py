@@ -2,25 +2,29 @@
 
 `plan(program, cell)` only coordinates the stages (compiler.path, compiler.search, compiler.motions,
 compiler.trajectory, compiler.report); it returns a `PlannedProgram` or raises `PlanningError` listing
-every failure of the constraint table (compiler/constraints/).
+every failure of the constraint table (compiler/constraints/). A failed plan keeps what was planned up to
+where it stopped (`PlanningError.partial`, docs/planner.md "A failed plan"), for report.json, traj.csv and
+the preview; nothing can be emitted from it.
 """
 
 from __future__ import annotations
 
 import time
+from dataclasses import replace
 
 import numpy as np
 
-from compiler.bodies import build_scene
+from compiler import constraints
+from compiler.bodies import build_scene, clearances, near_seam
 from compiler.errors import PlanningError
 from compiler.motions import build_motions, joint_move_ends
 from compiler.path import build_path
 from compiler.program import Cell, PlannedProgram
 from compiler.records import PlanReport
 from compiler.report import build_report
-from compiler.search import choose_configurations
+from compiler.search import SCORE_CAP, Solution, candidates, choose_configurations, solve_branch
 from compiler.trajectory import check_trajectory, sample_trajectory
-from compiler.transits import plan_transits
+from compiler.transits import joint_line, plan_transits
 from importers.ir import WeldProgram
 
 STAGES = ("ik_s", "margins_s", "toppra_s", "paths_s", "search_s", "checks_s", "transits_s", "motions_s", "trajectory_s",
@@ -47,13 +51,14 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     if progress is not None:
         progress(len(paths), len(paths), "timing")
     if failures:
-        raise _planning_error(cell, failures)
+        raise _failed(cell, program, paths, solutions, failures, scene, stats, "configuration search")
 
     t0 = time.perf_counter()
-    transits, failures = plan_transits(cell, scene, program, joint_move_ends(cell, paths, solutions))
+    ends = joint_move_ends(cell, paths, solutions)
+    transits, failures = plan_transits(cell, scene, program, ends)
     stats["transits_s"] += time.perf_counter() - t0
     if failures:
-        raise _planning_error(cell, failures)
+        raise _failed(cell, program, paths, solutions, failures, scene, stats, "joint moves", transits=transits)
     t0, toppra_before = time.perf_counter(), stats["toppra_s"]
     motions, blocks = build_motions(cell, paths, solutions, stats, transits)
     t1 = time.perf_counter()
@@ -63,13 +68,145 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     t2 = time.perf_counter()
     stats["trajectory_s"] += t2 - t1
     if traj_failures:
-        raise _planning_error(cell, traj_failures)
+        raise _failed(cell, program, paths, solutions, traj_failures, scene, stats, "trajectory",
+                      built=(motions, blocks, trajectory, timeline))
     report = build_report(cell, motions, paths, solutions, blocks, timeline)
     stats["report_s"] += time.perf_counter() - t2
     stats["total_s"] = time.perf_counter() - t_start
-    name = program.source_file.replace("\\", "/").rsplit("/", 1)[-1].rsplit(".", 1)[0]
-    return PlannedProgram(name=name, source_file=program.source_file, robot=robot, cell=cell, motions=tuple(motions),
+    return PlannedProgram(name=_name(program), source_file=program.source_file, robot=robot, cell=cell, motions=tuple(motions),
                           trajectory=trajectory, report=report, weld_program=program, stats=stats)
+
+
+def _name(program) -> str:
+    return program.source_file.replace("\\", "/").rsplit("/", 1)[-1].rsplit(".", 1)[0]
+
+
+# --------------------------------------------------------------------------- a failed plan
+
+
+def _failed(cell, program, paths, solutions, failures, scene, stats, stage, *, transits=None, built=None):
+    """The PlanningError of a plan that stopped at `stage`, with what was planned up to there.
+
+    Paths that failed the search get the configuration the search tried first (so the robot can be
+    shown where it fails); every path whose configuration exists at all its samples is timed and
+    sampled (joint moves direct unless they were routed already), unchecked beyond `stage`. The
+    failures get their place: TCP (work object), joints and time where these are known.
+    """
+    if built is None:
+        shown = _shown_solutions(cell, paths, solutions, scene)
+        flown = [k for k, sol in enumerate(shown) if sol is not None and not np.isnan(sol.q).any()]
+        motions = blocks = trajectory = timeline = None
+        if flown:
+            try:
+                motions, blocks = build_motions(cell, [paths[k] for k in flown], [shown[k] for k in flown], stats,
+                                                transits if len(flown) == len(paths) else None)
+                trajectory, timeline = sample_trajectory(blocks, cell.settings.time_step_s)
+            except (PlanningError, ValueError):  # no timing for what was planned: the report and the seams stay
+                motions = blocks = trajectory = timeline = None
+    else:
+        shown = solutions
+        motions, blocks, trajectory, timeline = built
+    placed = [_place(f, cell, paths, shown, motions, trajectory, scene, transits) for f in failures]
+    report = build_report(cell, motions, paths, shown, blocks, timeline, failures=placed, stopped_at=stage)
+    error = _planning_error(cell, placed)
+    error.report = report
+    error.partial = PlannedProgram(name=_name(program), source_file=program.source_file, robot=cell.robot, cell=cell,
+                                   motions=tuple(motions or ()), trajectory=trajectory, report=report,
+                                   weld_program=program, stats=stats)
+    return error
+
+
+def _shown_solutions(cell, paths, solutions, scene) -> list:
+    """The solutions, with the configuration the search tried first on each path that failed (its
+    margins' best branch solved from where the path before ended), or None where there is none."""
+    robot, settings = cell.robot, cell.settings
+    score_fn = constraints.score_function(robot, settings, cap=SCORE_CAP)
+    q_prev = np.asarray(cell.home_q, dtype=float)
+    out = []
+    for pm, solution in zip(paths, solutions):
+        if solution is not None:
+            out.append(solution)
+            q_prev = solution.q[-1]
+            continue
+        if pm.failures:  # failed before any configuration was looked for (the torch frame)
+            out.append(None)
+            continue
+        found = (candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn)
+                 or candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, strict=False))
+        if not found:
+            out.append(None)
+            continue
+        q, poses = solve_branch(robot, cell.wobj, cell.tool.tcp, pm.samples, found[0], q_prev,
+                                margin=settings.joint_limit_margin_rad)
+        reach = ~np.isnan(q).any(axis=1)
+        table = constraints.margin_table(robot, np.where(reach[:, None], q, 0.0)) if reach.any() else None
+        near = near_seam(pm.samples.p, pm.weld_mask, cell.collision.nozzle_exempt_m) if scene is not None else None
+        ctx = constraints.PathContext(robot, settings, q, pm.samples.s, pm.samples.speed, pm.weld_mask,
+                                      margins=table, scene=scene, near_seam=near)
+        _, values = constraints.check_path(ctx, pm.locate, pm.group)
+        # flown at the label's speeds (not slowed where the joints could not follow: it is not checked)
+        out.append(Solution(found[0], q, poses, values, tuple(pc.speed for pc in pm.pieces),
+                            tuple(settings.air_acceleration_m_s2 for _ in pm.pieces)))
+    return out
+
+
+def _place(failure, cell, paths, shown, motions, trajectory, scene, transits):
+    """The failure with its TCP (work object, m), the joints there and its time, where known."""
+    robot = cell.robot
+
+    def tcp_of(q):
+        return tuple(float(v) for v in (np.linalg.inv(cell.wobj) @ robot.fk(q) @ cell.tool.tcp)[:3, 3])
+
+    try:
+        stage = constraints.by_name(failure.check).stage
+    except KeyError:
+        stage = constraints.PATH
+    if stage == constraints.TRAJECTORY and failure.sample is not None and trajectory is not None:
+        q = trajectory.q[failure.sample]
+        return replace(failure, tcp_m=tcp_of(q), q=tuple(float(v) for v in q), t_s=float(trajectory.t[failure.sample]))
+    if failure.kind == "transit" and transits is not None:
+        # the joint move to path N (or home): where along its joint-space line the clearance is least
+        ends = [(pm.index + 1, sol) for pm, sol in zip(paths, shown)]
+        k = next((i for i, (number, _) in enumerate(ends) if number == failure.path), len(ends))
+        q_a = cell.home_q if k == 0 else shown[k - 1].q[-1]
+        q_b = cell.home_q if k == len(ends) else shown[k].q[0]
+        line = joint_line(np.asarray(q_a, dtype=float), np.asarray(q_b, dtype=float))
+        c = clearances(scene, line, np.zeros(len(line), dtype=bool))
+        q = line[int(np.argmin(c.torch if failure.check == "torch_clearance" else c.links))]
+        return replace(failure, tcp_m=tcp_of(q), q=tuple(float(v) for v in q))
+    if failure.path is None or not 0 < failure.path <= len(paths):
+        return failure
+    pm = paths[failure.path - 1]
+    k = _sample_of(pm, failure)
+    if k is None:
+        return failure
+    out = replace(failure, tcp_m=tuple(float(v) for v in pm.samples.p[k]))
+    solution = shown[pm.index]
+    if solution is None or np.isnan(solution.q[k]).any():
+        return out
+    q = solution.q[k]
+    out = replace(out, q=tuple(float(v) for v in q))
+    if trajectory is not None and motions:
+        on_path = np.flatnonzero([motions[int(m)].path_index == pm.index for m in trajectory.motion])
+        if len(on_path):
+            nearest = on_path[int(np.argmin(np.abs(trajectory.q[on_path] - q).max(axis=1)))]
+            out = replace(out, t_s=float(trajectory.t[nearest]))
+    return out
+
+
+def _sample_of(pm, failure) -> int | None:
+    """The path sample a failure is located at: its own sample when that is where it says, else the first
+    sample at its segment, kind and distance."""
+    key = (failure.segment, failure.kind, failure.distance_mm)
+
+    def at(k):
+        loc = pm.locate(k)
+        return (loc.segment, loc.kind, loc.distance_mm) == key
+
+    n = len(pm.samples.s)
+    if failure.sample is not None and 0 <= failure.sample < n and at(failure.sample):
+        return failure.sample
+    return next((k for k in range(n) if at(k)), None)
 
 
 def _planning_error(cell, failures) -> PlanningError:

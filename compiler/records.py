@@ -7,6 +7,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from cad2robot.core.units import m_to_mm, rad_to_deg
+
 
 @dataclass(frozen=True)
 class Location:
@@ -22,8 +24,37 @@ class Location:
 
 
 @dataclass(frozen=True)
+class AxisReading:
+    """Which axis a joint check is about at its worst sample: its value there and its limit.
+
+    `quantity` names the value ("angle", "speed", "acceleration"), `unit` its unit as printed
+    ("deg", "deg/s", "deg/s^2"); report.json keys carry the unit ("angle_deg", "limit_deg").
+    """
+
+    axis: int  # 1-based
+    quantity: str
+    value: float
+    limit: float
+    unit: str
+
+    def text(self) -> str:
+        digits = 1 if self.unit == "deg" else 0
+        return f"axis {self.axis} at {self.value:.{digits}f} {self.unit}, limit {self.limit:.{digits}f} {self.unit}"
+
+    def to_dict(self) -> dict:
+        unit = self.unit.replace("/", "_").replace("^", "")
+        return {"axis": f"axis {self.axis}", f"{self.quantity}_{unit}": self.value, f"limit_{unit}": self.limit}
+
+
+@dataclass(frozen=True)
 class Failure:
-    """One failed check at its worst sample; `message` is one line: where, what, what to do."""
+    """One failed check at its worst sample; `message` is one line: where, what, what to do.
+
+    `axis` says which axis a joint check is about; `sample` is the worst sample's index in what the
+    check ran on (a path's samples or the trajectory's steps; not reported). On a failed plan the
+    planner adds where it is (`tcp_m`, TCP in the work object), the joints there (`q`, when a
+    configuration exists) and when (`t_s`, when the stretch was timed).
+    """
 
     path: int | None
     segment: int | None
@@ -35,22 +66,40 @@ class Failure:
     value: float | None
     threshold: float | None
     message: str
+    unit: str = ""  # of value and threshold: "deg", "mm", "ratio" or ""
+    axis: AxisReading | None = None
+    sample: int | None = field(default=None, compare=False)
+    tcp_m: tuple[float, float, float] | None = field(default=None, compare=False)
+    q: tuple[float, ...] | None = field(default=None, compare=False)
+    t_s: float | None = field(default=None, compare=False)
 
     @classmethod
-    def at(cls, location: Location, check: str, value, threshold, message: str) -> "Failure":
+    def at(cls, location: Location, check: str, value, threshold, message: str, *, unit: str = "",
+           axis: AxisReading | None = None, sample: int | None = None) -> "Failure":
         return cls(location.path, location.segment, location.kind, location.layer, location.line,
                    location.distance_mm, check, None if value is None else float(value),
-                   None if threshold is None else float(threshold), message)
+                   None if threshold is None else float(threshold), message, unit, axis, sample)
 
     def to_dict(self) -> dict:
-        return {"path": self.path, "segment": self.segment, "kind": self.kind, "layer": self.layer,
-                "line": self.line, "distance_mm": self.distance_mm, "check": self.check, "value": self.value,
-                "threshold": self.threshold, "message": self.message}
+        out = {"path": self.path, "segment": self.segment, "kind": self.kind, "layer": self.layer,
+               "line": self.line, "distance_mm": self.distance_mm, "check": self.check, "value": self.value,
+               "threshold": self.threshold, "unit": self.unit}
+        out.update(self.axis.to_dict() if self.axis is not None else {"axis": None})
+        if self.tcp_m is not None:
+            out["tcp_mm"] = [round(float(m_to_mm(v)), 3) for v in self.tcp_m]
+        if self.q is not None:
+            out["joints_deg"] = [round(float(rad_to_deg(v)), 3) for v in self.q]
+        if self.t_s is not None:
+            out["t_s"] = round(self.t_s, 4)
+        out["message"] = self.message
+        return out
 
 
 @dataclass(frozen=True)
 class SegmentReport:
-    """What one drawn segment (or generated move) of a planned path kept: one row of `check`'s table."""
+    """What one drawn segment (or generated move) of a planned path kept: one row of `check`'s table.
+
+    In a failed plan: None where planning did not get so far (not timed, no configuration)."""
 
     path: int
     segment: int | None
@@ -58,10 +107,10 @@ class SegmentReport:
     layer: str | None
     line: int | None
     length_mm: float
-    duration_s: float
+    duration_s: float | None
     speed_mm_s: float
     columns: dict  # report column (e.g. "min_wrist_margin_deg") -> value, in the constraint table's order
-    max_torch_turn_deg: float
+    max_torch_turn_deg: float | None
     config: str | None
 
     def to_dict(self) -> dict:
@@ -98,10 +147,15 @@ class PlanReport:
     joint_moves: tuple[JointMoveReport, ...] = ()
     failures: tuple[Failure, ...] = ()
     planned: bool = field(default=True, compare=False)  # False: planning stopped at a failure
+    stopped_at: str | None = None  # the stage that failed: "configuration search", "joint moves", "trajectory"
 
     def to_dict(self) -> dict:
         out = {"robot": self.robot, "cell": self.cell, "cycle_time_s": self.cycle_time_s, "weld_time_s": self.weld_time_s,
-               "air_time_s": self.air_time_s, "segments": [s.to_dict() for s in self.segments]}
+               "air_time_s": self.air_time_s}
+        if not self.planned:
+            out["planned"] = False
+            out["stopped_at"] = self.stopped_at
+        out["segments"] = [s.to_dict() for s in self.segments]
         if self.planned:
             out["joint_moves"] = [j.to_dict() for j in self.joint_moves]
             out["joint_moves_toppra_s"] = round(sum(j.duration_s for j in self.joint_moves), 4)

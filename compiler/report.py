@@ -92,11 +92,45 @@ def failure_lines(error: PlanningError) -> list[str]:
 # --------------------------------------------------------------------------- the report of a plan
 
 
-def build_report(cell, motions, paths, solutions, blocks, timeline) -> PlanReport:
-    """Times, one row per drawn segment (or generated move) with each constraint's column, the joint moves."""
+def build_report(cell, motions, paths, solutions, blocks, timeline, *, failures=(), stopped_at=None) -> PlanReport:
+    """Times, one row per drawn segment (or generated move) with each constraint's column, the joint moves.
+
+    For a failed plan (`stopped_at` the stage that failed): every segment still gets its row, with the
+    values of what was planned (a solution per path, or None where none was found; columns of checks
+    that did not run, or have no value where nothing reached, are left out or null; times only where
+    the path was timed), the failures, and no cycle times.
+    """
     robot = cell.robot
     columns = [c for c in constraints.stage(constraints.PATH) if c.report_key is not None]
-    # time per piece from the run profiles
+    piece_time = _piece_times(motions, paths, blocks or ())
+    timed_paths = {pi for pi, _ in piece_time}
+    weld_time = sum(t for (pi, j), t in piece_time.items() if paths[pi].pieces[j].arc_on)
+    rows, config_q = [], []
+    for pm, solution in zip(paths, solutions):
+        for row, q0 in _path_rows(pm, solution, columns, piece_time if pm.index in timed_paths else None):
+            rows.append(row)
+            config_q.append(q0)
+    known = [k for k, q0 in enumerate(config_q) if q0 is not None and not np.isnan(q0).any()]
+    texts = [None] * len(rows)
+    for k, text in zip(known, configuration_texts(robot, np.array([config_q[k] for k in known]).reshape(-1, 6))):
+        texts[k] = text
+    segments = tuple(SegmentReport(**row, config=text) for row, text in zip(rows, texts))
+    if stopped_at is not None:
+        return PlanReport(robot=robot.name, cell=cell.name, segments=segments, failures=tuple(failures),
+                          planned=False, stopped_at=stopped_at)
+    joint_moves = []
+    for block in blocks:
+        if block.kind == "joint":
+            m = motions[block.motion_id]
+            joint_moves.append(JointMoveReport("home" if m.path_index is None else f"path {m.path_index + 1}",
+                                               round(block.duration, 4), round(block.move.quintic_s, 4)))
+    total = timeline.total
+    return PlanReport(robot=robot.name, cell=cell.name, cycle_time_s=round(total, 4), weld_time_s=round(weld_time, 4),
+                      air_time_s=round(total - weld_time, 4), segments=segments, joint_moves=tuple(joint_moves))
+
+
+def _piece_times(motions, paths, blocks) -> dict[tuple[int, int], float]:
+    """(path index, piece) -> seconds, from the run profiles and the reorientations' moves."""
     piece_time: dict[tuple[int, int], float] = {}
     for block in blocks:
         if block.kind == "reorient":
@@ -110,60 +144,61 @@ def build_report(cell, motions, paths, solutions, blocks, timeline) -> PlanRepor
         times = _times_at(block.profile, edges)
         for j, t0, t1 in zip(block.piece_ids, times[:-1], times[1:]):
             piece_time[(block.path_index, j)] = t1 - t0
-    weld_time = sum(t for (pi, j), t in piece_time.items() if paths[pi].pieces[j].arc_on)
-    rows, config_q = [], []
-    for pm, solution in zip(paths, solutions):
+    return piece_time
+
+
+def _path_rows(pm, solution, columns, piece_time):
+    """(row, joints at the row's first sample or None) for each drawn segment or generated move of a path.
+
+    `solution` None: only what the drawing says; `piece_time` None: the path was not timed."""
+    if solution is not None:
         # joint speed grows with the TCP speed: an arc-off piece the planner slowed down is reported
         # at the speed it is flown, not at its label's
         slowed = np.array([solution.speeds[j] / pc.speed if pc.speed > 0 else 1.0 for j, pc in enumerate(pm.pieces)])
         flown = dict(solution.values)
         if "joint_speed" in flown:
             flown["joint_speed"] = flown["joint_speed"] * slowed[pm.owner]
-        groups: dict = {}
-        for j, pc in enumerate(pm.pieces):
-            key = pc.segment_index if pc.segment_index is not None else pc.role.value
-            groups.setdefault(key, []).append(j)
-        for key in sorted(groups, key=lambda k: groups[k][0]):
-            js = groups[key]
-            mask = np.zeros(len(pm.owner), dtype=bool)  # the samples of pieces js (np.isin, without its sort)
-            for j in js:
-                mask[pm.piece_samples(j)] = True
-            pc0 = pm.pieces[js[0]]
-            seg = pm.path.segments[pc0.segment_index] if pc0.segment_index is not None else None
-            length = sum(pm.pieces[j].length for j in js if pm.pieces[j].kind != "reorient")
-            values = {}
-            for c in columns:
-                if c.name not in solution.values:
-                    continue  # a check that did not run (collision with no scene)
-                part = flown[c.name][mask]
-                values[c.report_key] = round(c.reduce(part), c.report_digits)
-                if c.detail_key is not None:
-                    details = solution.values[c.detail_key]
-                    values[c.detail_key] = details[int(np.flatnonzero(mask)[c.worst(part, 0, len(part))])]
-            rows.append(dict(
-                path=pm.index + 1,
-                segment=None if seg is None else pc0.segment_index + 1,
-                kind=seg.kind.value if seg is not None else pc0.role.value,
-                layer=None if seg is None else seg.source.layer,
-                line=None if seg is None else seg.source.line,
-                length_mm=round(length / MM, 3),
-                duration_s=round(sum(piece_time.get((pm.index, j), 0.0) for j in js), 4),
-                speed_mm_s=round(min(solution.speeds[j] for j in js) / MM, 3),
-                columns=values,
-                max_torch_turn_deg=round(float(np.degrees(np.abs(solution.candidate.phi[mask]).max())), 2),
-            ))
-            config_q.append(solution.q[mask][0])
-    texts = configuration_texts(robot, np.array(config_q).reshape(-1, 6))
-    segments = tuple(SegmentReport(**row, config=text) for row, text in zip(rows, texts))
-    joint_moves = []
-    for block in blocks:
-        if block.kind == "joint":
-            m = motions[block.motion_id]
-            joint_moves.append(JointMoveReport("home" if m.path_index is None else f"path {m.path_index + 1}",
-                                               round(block.duration, 4), round(block.move.quintic_s, 4)))
-    total = timeline.total
-    return PlanReport(robot=robot.name, cell=cell.name, cycle_time_s=round(total, 4), weld_time_s=round(weld_time, 4),
-                      air_time_s=round(total - weld_time, 4), segments=segments, joint_moves=tuple(joint_moves))
+    groups: dict = {}
+    for j, pc in enumerate(pm.pieces):
+        key = pc.segment_index if pc.segment_index is not None else pc.role.value
+        groups.setdefault(key, []).append(j)
+    for key in sorted(groups, key=lambda k: groups[k][0]):
+        js = groups[key]
+        mask = np.zeros(len(pm.owner), dtype=bool)  # the samples of pieces js (np.isin, without its sort)
+        for j in js:
+            mask[pm.piece_samples(j)] = True
+        pc0 = pm.pieces[js[0]]
+        seg = pm.path.segments[pc0.segment_index] if pc0.segment_index is not None else None
+        length = sum(pm.pieces[j].length for j in js if pm.pieces[j].kind != "reorient")
+        # no configuration at all: every column null (nothing was measured)
+        values = {} if solution is not None else {c.report_key: None for c in columns}
+        for c in columns if solution is not None else ():
+            if c.name not in solution.values:
+                continue  # a check that did not run (collision with no scene)
+            part = flown[c.name][mask]
+            if np.isnan(part).all():
+                values[c.report_key] = None  # nothing reached: no value (a failed plan's unreachable segment)
+                continue
+            value = c.reduce(part[~np.isnan(part)])
+            values[c.report_key] = round(value, c.report_digits)
+            if c.detail_key is not None:
+                details = solution.values[c.detail_key]
+                values[c.detail_key] = details[int(np.flatnonzero(mask)[c.worst(part, 0, len(part))])]
+        speeds = solution.speeds if solution is not None else [pc.speed for pc in pm.pieces]
+        row = dict(
+            path=pm.index + 1,
+            segment=None if seg is None else pc0.segment_index + 1,
+            kind=seg.kind.value if seg is not None else pc0.role.value,
+            layer=None if seg is None else seg.source.layer,
+            line=None if seg is None else seg.source.line,
+            length_mm=round(length / MM, 3),
+            duration_s=None if piece_time is None else round(sum(piece_time.get((pm.index, j), 0.0) for j in js), 4),
+            speed_mm_s=round(min(speeds[j] for j in js) / MM, 3),
+            columns=values,
+            max_torch_turn_deg=None if solution is None else
+            round(float(np.degrees(np.abs(solution.candidate.phi[mask]).max())), 2),
+        )
+        yield row, None if solution is None else solution.q[mask][0]
 
 
 def _times_at(profile, s_values) -> np.ndarray:

@@ -1,6 +1,7 @@
 """`cad2robot check FILE --robot R [--cell C] [--report report.json] [--trajectory traj.csv]`.
 
 Plans the drawing and checks every sample; exit 0 when every check holds, 3 when one fails, 2 on bad input.
+A failing plan still writes its report (every segment, every failure) and the trajectory of what was planned.
 """
 
 from __future__ import annotations
@@ -17,7 +18,8 @@ def add_arguments(parser) -> None:
     add_drawing_arguments(parser)
     add_cell_arguments(parser)
     parser.add_argument("--report", metavar="JSON", help="write the plan report (report.json) here")
-    parser.add_argument("--trajectory", metavar="CSV", help="write the sampled joint trajectory (traj.csv) here")
+    parser.add_argument("--trajectory", metavar="CSV",
+                        help="write the sampled joint trajectory (traj.csv) here; on a failing plan, what was planned")
 
 
 def run(args) -> int:
@@ -34,6 +36,9 @@ def run(args) -> int:
             print(line)
         if args.report and getattr(error, "report", None) is not None:
             write_report(args.report, error.report)
+        partial = getattr(error, "partial", None)
+        if args.trajectory and partial is not None and partial.trajectory is not None:
+            write_trajectory(args.trajectory, partial)  # what was planned, unchecked past the failing stage
         print(f"cad2robot check: {len(error.failures)} check(s) failed; no program can be made from this plan",
               file=sys.stderr)
         return error.exit_code

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from compiler.records import Failure, Location
+from compiler.records import AxisReading, Failure, Location
 from compiler.settings import PlanSettings, Threshold
 
 # stages: what a constraint's values are computed from
@@ -109,6 +109,7 @@ class Constraint:
     scored = False  # the configuration search maximises value / threshold (margins)
     tolerance = 0.0  # a "max" value fails above threshold + tolerance
     detail_key: str | None = None  # report column naming what the worst sample is about (e.g. the closest pair)
+    reading: tuple[str, str] | None = None  # (quantity, unit) of the axis a failure names (`readings`)
 
     def threshold(self, settings: PlanSettings) -> float:
         if self.setting is None:
@@ -139,10 +140,17 @@ class Constraint:
         """Per sample, what the value is about (e.g. "torch neck / layer WEB"); None when nothing to say."""
         return None
 
-    def failure(self, location: Location, value, threshold, detail: str | None = None) -> Failure:
+    def readings(self, ctx) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """Per sample, the axis the value is about: (axis (N,) 0-based, its value (N,), its limit (N,)) in
+        the `reading` unit; None for a check that is not about one axis."""
+        return None
+
+    def failure(self, location: Location, value, threshold, detail: str | None = None,
+                axis: AxisReading | None = None, sample: int | None = None) -> Failure:
         hint = f"{detail}; {self.hint}" if detail else self.hint
         return Failure.at(location, self.name, value, threshold,
-                          message(location, self.what, value, threshold, self.unit, hint, sense=self.sense))
+                          message(location, self.what, value, threshold, self.unit, hint, sense=self.sense, axis=axis),
+                          unit=self.unit, axis=axis, sample=sample)
 
     def check(self, ctx, locate, groups=None) -> tuple[list[Failure], np.ndarray]:
         """(failures, values): one failure per stretch of failing samples (split where `groups` changes)."""
@@ -152,9 +160,16 @@ class Constraint:
             bad = self.violations(ctx, values, threshold)
         out = []
         details = self.details(ctx) if bad.any() else None
+        readings = self.readings(ctx) if bad.any() else None
         for a, b in runs(bad, groups):
             worst = self.worst(values, a, b)
-            out.append(self.failure(locate(worst), values[worst], threshold, None if details is None else details[worst]))
+            axis = None
+            if readings is not None:
+                which, reading, limit = readings
+                axis = AxisReading(int(which[worst]) + 1, self.reading[0], round(float(reading[worst]), 3),
+                                   round(float(limit[worst]), 3), self.reading[1])
+            out.append(self.failure(locate(worst), values[worst], threshold, None if details is None else details[worst],
+                                    axis=axis, sample=int(worst)))
         return out, values
 
     def reduce(self, values: np.ndarray) -> float:
@@ -202,8 +217,8 @@ class ClearanceConstraint(Constraint):
 
 
 def message(location: Location | None, what: str, value, threshold, unit: str, hint: str, text: str | None = None,
-            sense: str = "min") -> str:
-    """A failure's one line: where, what (value against threshold, or `text`), and what to do."""
+            sense: str = "min", axis: AxisReading | None = None) -> str:
+    """A failure's one line: where, what (value against threshold, or `text`; the axis it is about), and what to do."""
     if text is None:
         u = f" {unit}" if unit and unit != "ratio" else ""
         if value is None:
@@ -214,6 +229,8 @@ def message(location: Location | None, what: str, value, threshold, unit: str, h
             text = f"{what} is {value:.3g}{u}, above the allowed {threshold:.3g}{u}"
         else:
             text = f"{what} is {value:.3g}{u}, below the threshold {threshold:.3g}{u}"
+    if axis is not None:
+        text = f"{text}: {axis.text()}"
     where = location.where if location is not None else ""
     return f"{where}: {text} ({hint})" if where else f"{text} ({hint})"
 

@@ -14,6 +14,7 @@ class JointAcceleration(JointLimitRatio):
     what = "joint acceleration (share of the limit)"
     derivative = "qdd"
     limits = "acceleration_limits"
+    reading = ("acceleration", "deg/s^2")
 
 
 CONSTRAINT = JointAcceleration()

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cad2robot.core.units import rad_to_deg
 from compiler.constraints import TRAJECTORY, Constraint
 
 TRAJECTORY_BLOCK = 8192  # time steps per block: the whole trajectory is tens of MB per array
@@ -36,10 +37,17 @@ class JointLimitRatio(Constraint):
     def values(self, ctx) -> np.ndarray:
         return limit_ratio(getattr(ctx, self.derivative), getattr(ctx.robot, self.limits))
 
+    def readings(self, ctx):
+        """The axis with the largest share of its limit, its |value| and the limit (degrees per s or s^2)."""
+        values, limits = np.abs(getattr(ctx, self.derivative)), getattr(ctx.robot, self.limits)
+        axis = np.argmax(values / limits, axis=1)
+        return axis, rad_to_deg(values[np.arange(len(values)), axis]), rad_to_deg(limits[axis])
+
 
 class JointVelocity(JointLimitRatio):
     name = "joint_velocity"
     order = 70
+    reading = ("speed", "deg/s")
     what = "joint velocity (share of the limit)"
 
 
