@@ -304,27 +304,43 @@ def test_torch_reaches_the_tcp(plan, scene):
     assert all(it.path.startswith(scene.moving[-1] + "/torch") for it in torch)  # carried by tool0
 
 
-def test_camera_aims_above_the_part_and_sees_part_and_arm(plan, scene, static_page):
-    faces = scene.item("workpiece/faces").vertices
-    edges = scene.item("workpiece/edges").vertices
-    part = np.concatenate([faces, edges, scene.item("seams/weld").vertices])
-    centre = 0.5 * (part.min(axis=0) + part.max(axis=0))
-    np.testing.assert_allclose(scene.camera_target[:2], centre[:2], atol=1e-12)  # over the part's centre
-    assert centre[2] <= scene.camera_target[2] < scene.moving_poses[:, :, 2, 3].max()
-    # every part point and every robot joint lies inside meshcat's 75 deg (vertical) view
-    eye, target = scene.camera_position, scene.camera_target
+def _view_ratios(points, eye, target):
+    """(nearest depth, largest |up| / depth, largest |right| / depth) of points seen from eye towards target."""
     forward = (target - eye) / np.linalg.norm(target - eye)
     right = np.cross(forward, [0.0, 0.0, 1.0])
     right /= np.linalg.norm(right)
     up = np.cross(right, forward)
-    points = np.concatenate([part, scene.moving_poses[:, :, :3, 3].reshape(-1, 3)]) - eye
-    depth = points @ forward
-    assert depth.min() > 0
-    assert np.max(np.abs(points @ up) / depth) <= np.tan(np.radians(37.5))
-    assert np.max(np.abs(points @ right) / depth) <= np.tan(np.radians(37.5)) * 16 / 9
-    # the page aims meshcat's orbit controls there (three.js world: x, z, -y)
-    x, y, z = target
-    assert f"viewer.controls.target.set({x:.6f}, {z:.6f}, {-y:.6f})" in static_page.read_text(encoding="utf-8")
+    rel = points - eye
+    depth = rel @ forward
+    return depth.min(), np.max(np.abs(rel @ up) / depth), np.max(np.abs(rel @ right) / depth)
+
+
+def test_default_camera_frames_the_part_and_the_cell_camera_sees_part_and_arm(plan, scene, static_page):
+    faces = scene.item("workpiece/faces").vertices
+    edges = scene.item("workpiece/edges").vertices
+    seams = [it.vertices for it in scene.items if it.group == "seam" and it.kind != "transit"]
+    part = np.concatenate([faces, edges, *seams])  # the part: its faces and edges, every seam but joint moves
+    centre = 0.5 * (part.min(axis=0) + part.max(axis=0))
+    half_v = np.tan(np.radians(37.5))  # meshcat's 75 deg vertical field of view
+    # the default view: aimed at the part's centre, the part inside it and filling a good share of it
+    np.testing.assert_allclose(scene.camera_target, centre, atol=1e-12)
+    near, up, right = _view_ratios(part, scene.camera_position, scene.camera_target)
+    assert near > 0 and up <= half_v and right <= half_v * 16 / 9
+    assert max(up / half_v, right / (half_v * 16 / 9)) > 0.5  # not a far-away speck
+    # the cell's view: above the part's centre, every part point and every robot joint inside it
+    cell_target, cell_eye = scene.cell_camera_target, scene.cell_camera_position
+    np.testing.assert_allclose(cell_target[:2], centre[:2], atol=1e-12)
+    assert centre[2] <= cell_target[2] < scene.moving_poses[:, :, 2, 3].max()
+    arm = scene.moving_poses[:, :, :3, 3].reshape(-1, 3)
+    near, up, right = _view_ratios(np.concatenate([part, arm]), cell_eye, cell_target)
+    assert near > 0 and up <= half_v and right <= half_v * 16 / 9
+    # the page aims meshcat's orbit controls at the part (three.js world: x, z, -y) and offers both views
+    page = static_page.read_text(encoding="utf-8")
+    x, y, z = scene.camera_target
+    assert f"viewer.controls.target.set({x:.6f}, {z:.6f}, {-y:.6f})" in page
+    assert 'id="cad2robot-view-part"' in page and 'id="cad2robot-view-cell"' in page
+    ex, ey, ez = cell_eye
+    assert f'"cell": {{"eye": [{ex:.6f}, {ez:.6f}, {-ey:.6f}]' in page
 
 
 def test_quaternions_match_meshcat_transformations():

@@ -1,12 +1,18 @@
 """`cad2robot preview FILE --robot R [--cell C] [--port P] [--html OUT.html]`: see the plan in a browser.
 
-Plans like `check` (fail closed), then serves a meshcat page on 127.0.0.1 until Ctrl-C, or writes one static page.
+Plans like `check`, then serves a meshcat page on 127.0.0.1 until Ctrl-C, or writes one static page. A plan
+that fails a check is shown too (the seams, what was planned, the robot and a red marker at each failure),
+and the command then exits 3 as `check` does: the page is for finding out why, not a program.
 """
 
 from __future__ import annotations
 
+import sys
+
 from cad2robot.options import add_cell_arguments, add_drawing_arguments, cell_from_args, reader_options
 from cad2robot.preview import PreviewError
+from compiler.errors import PlanningError
+from compiler.report import failure_lines
 
 
 def add_arguments(parser) -> None:
@@ -27,10 +33,22 @@ def run(args) -> int:
 
     program = load(args.file, **reader_options(args))
     cell = cell_from_args(args)
-    planned = plan(program, cell)
+    error = None
+    try:
+        planned = plan(program, cell)
+    except PlanningError as failed:
+        if getattr(failed, "partial", None) is None:
+            raise  # nothing was planned that could be shown
+        error, planned = failed, failed.partial
+        for line in failure_lines(error):
+            print(line)
     if args.html:
         path = preview.write_html(planned, args.html)
         print(f"wrote {path}")
+    else:
+        preview.serve(planned, args.port, open_browser=not args.no_browser)
+    if error is None:
         return 0
-    preview.serve(planned, args.port, open_browser=not args.no_browser)
-    return 0
+    print(f"cad2robot preview: {len(error.failures)} check(s) failed; the page shows where and why; "
+          "no program can be made from this plan", file=sys.stderr)
+    return error.exit_code

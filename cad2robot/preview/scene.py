@@ -15,7 +15,7 @@ from compiler.program import MotionKind, PlannedProgram, Role
 from compiler.robot_geometry import robot_solids
 from cad2robot.core.errors import Cad2RobotError
 from importers.ir import SegmentKind
-from cad2robot.core.units import m_to_mm
+from cad2robot.core.units import m_to_mm, rad_to_deg
 
 FPS = 30  # animation key frames per second; three.js interpolates between them
 MARGIN_ALERT_RATIO = 1.5  # mark samples whose margin is within 150 % of its threshold
@@ -54,6 +54,12 @@ MARKER_COLOUR = 0xFFD400
 COLLISION_COLOUR = 0xD81B1B  # a sample beyond its threshold (a collision, a margin gone)
 FIXTURE_COLOUR = 0x5B7A99
 BODY_COLOUR = 0x3FA7D6  # the torch's collision capsules (the layer "collision" in the viewer's tree)
+FAILED_POSE_OPACITY = 0.45  # the robot posed at a failure point: red, see-through
+MAX_FAILURE_POSES = 8  # robots posed at the first failures (each is a whole robot's mesh in the page)
+FAILURE_MARKER_M = 0.012  # half the edge of a failure's marker box
+CHART_POINTS = 600  # samples per series in the joint chart (the trajectory taken evenly)
+PART_FILL = 0.8  # the default camera puts the part inside this share of the view
+PART_VIEW_MIN_M = 0.15  # ... and sees at least this far around the part's centre (a lone 50 mm seam is not a close-up)
 
 LINK_NAMES = ("link1", "link2", "link3", "link4", "link5", "link6", "tool0")
 
@@ -280,6 +286,32 @@ class MarginAlert:
     detail: str = ""  # what it is about, e.g. "torch neck / layer WEB"
 
 
+@dataclass(frozen=True)
+class FailureMark:
+    """A failure of a failed plan where it is: its number in the legend, its text, its TCP (base frame)."""
+
+    number: int  # 1-based, as in the legend and on the marker's label
+    check: str
+    text: str  # the failure's one line (where, what, what to do)
+    short: str  # the label on the marker: "1 joint_limit: axis 4 at -189.0 deg, limit -180.0 deg"
+    position: np.ndarray | None  # (3,) m, base frame; None where the failure has no place on the path
+    q: np.ndarray | None  # (6,) rad: the robot posed there, when a configuration exists
+    t_s: float | None  # when the trajectory is there, when it was timed
+    axis: int | None  # 1-based axis the failure is about
+
+
+@dataclass(frozen=True, eq=False)
+class JointChart:
+    """Each axis' angle and speed along the program, with the limits (degrees), for the page's chart."""
+
+    t: np.ndarray  # (M,) s
+    angle_deg: np.ndarray  # (M, 6)
+    speed_deg_s: np.ndarray  # (M, 6)
+    angle_limits_deg: np.ndarray  # (6, 2)
+    speed_limits_deg_s: np.ndarray  # (6,)
+    marks: tuple[tuple[float, int | None, int], ...]  # (t s, axis or None, failure number) where a check fails
+
+
 @dataclass(frozen=True, eq=False)
 class Scene:
     """Everything the preview shows, independent of how it is shown."""
@@ -295,6 +327,12 @@ class Scene:
     legend: tuple[tuple[str, int, str], ...]  # (title, colour, detail) rows
     alerts: tuple[MarginAlert, ...]
     summary: str  # one line: robot, cycle time, units
+    cell_camera_target: np.ndarray | None = None  # (3,): the whole cell (part and robot) in view
+    cell_camera_position: np.ndarray | None = None
+    failed: bool = False  # a failed plan: what was planned up to where it stopped
+    failure_marks: tuple[FailureMark, ...] = ()
+    failure_banner: str = ""  # "plan failed: 2 check(s) ..." for the legend
+    chart: JointChart | None = None
 
     def item(self, path: str) -> SceneItem:
         for it in self.items:
@@ -343,6 +381,8 @@ def _seam_polylines(planned: PlannedProgram, tcp: np.ndarray) -> dict[str, list[
                     pts = pts[::-1]
                 lines[_SEGMENT_KIND[seg.kind]].append(_apply(wobj, pts))
     traj = planned.trajectory
+    if traj is None:  # a failed plan with nothing timed: the drawing only
+        return lines
     roles = np.array([planned.motions[int(i)].role for i in traj.motion], dtype=object)
     for start, stop in _runs(np.asarray(traj.motion)):
         role = roles[start]
@@ -430,16 +470,20 @@ def _frames(traj, fps: int) -> tuple[np.ndarray, np.ndarray]:
     return frame_t, q
 
 
-def _camera(part_points: np.ndarray, robot_points: np.ndarray, fov_deg: float = 75.0, aspect: float = 16 / 9):
-    """Aim above the part's centre, stand off in front of it beside the robot, as close as sees part and arm.
+def _camera(points: np.ndarray, aim_points: np.ndarray | None = None, lift_to: float | None = None,
+            fill: float = 0.9, fov_deg: float = 75.0, aspect: float = 16 / 9):
+    """(target, eye): aim at the centre of `aim_points` (default `points`), stand off in front of it
+    beside the robot (from the base's side, turned 42 deg), as close as puts every point inside `fill`
+    of meshcat's default field of view (75 deg vertical).
 
-    The aim is lifted by 30 % of the arm's height above the part, so that the part sits in the
-    lower half of the view and the arm above it. The distance is the smallest at which every
-    point falls inside 90 % of meshcat's default field of view (75 deg vertical).
+    With `lift_to` (a height, m) the aim is lifted by 30 % of the way from the aim up to it, so that the
+    aim's points sit in the lower half of the view and what is above them (the arm) above.
     """
-    lo, hi = part_points.min(axis=0), part_points.max(axis=0)
+    aim = points if aim_points is None else aim_points
+    lo, hi = aim.min(axis=0), aim.max(axis=0)
     target = 0.5 * (lo + hi)
-    target[2] += 0.3 * max(0.0, float(robot_points[:, 2].max()) - target[2])
+    if lift_to is not None:
+        target[2] += 0.3 * max(0.0, float(lift_to) - target[2])
     out = target[:2].copy()
     if np.linalg.norm(out) < 1e-6:
         out = np.array([1.0, 0.0])
@@ -450,13 +494,13 @@ def _camera(part_points: np.ndarray, robot_points: np.ndarray, fov_deg: float = 
     right = np.cross([0.0, 0.0, 1.0], direction)
     right /= np.linalg.norm(right)
     up = np.cross(direction, right)
-    points = np.concatenate([part_points, robot_points]) - target
-    tan_v = 0.9 * np.tan(np.radians(fov_deg) / 2.0)
+    rel = points - target
+    tan_v = fill * np.tan(np.radians(fov_deg) / 2.0)
     tan_h = tan_v * aspect
-    distances = np.geomspace(0.2, 20.0, 400)
+    distances = np.geomspace(0.05, 20.0, 500)
     # depth of every point in front of a camera at each distance, and its offsets across the view
-    depth = distances[:, None] - points @ direction
-    fits = (depth > 0.05) & (np.abs(points @ up) <= tan_v * depth) & (np.abs(points @ right) <= tan_h * depth)
+    depth = distances[:, None] - rel @ direction
+    fits = (depth > 0.02) & (np.abs(rel @ up) <= tan_v * depth) & (np.abs(rel @ right) <= tan_h * depth)
     ok = np.flatnonzero(fits.all(axis=1))
     distance = distances[ok[0]] if len(ok) else distances[-1]
     return target, target + distance * direction
@@ -475,9 +519,17 @@ def _number(value: float, unit: str) -> str:
 
 
 def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
-    """The preview of a planned program: what to draw, how the robot moves, where to look."""
+    """The preview of a planned program: what to draw, how the robot moves, where to look.
+
+    A failed plan (`PlanningError.partial`: its report says `planned` False) is shown too: the seams,
+    what was planned of the trajectory (when any), the robot posed at each failure point, a red marker
+    at each failure, and a legend that says the plan failed and lists the failures.
+    """
     robot, cell, traj = planned.robot, planned.cell, planned.trajectory
-    if len(traj.t) < 1:
+    failed = not planned.report.planned
+    if traj is not None and len(traj.t) < 1:
+        traj = None
+    if traj is None and not failed:
         raise PreviewError(f"{planned.source_file}: the plan has an empty trajectory; nothing to show")
     items: list[SceneItem] = []
     wobj = cell.wobj
@@ -497,7 +549,7 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
             items.append(SceneItem("workpiece/edges", "workpiece", "edges", "lines", pairs, None, EDGE_COLOUR))
             part_points.append(pairs)
 
-    tcp = tcp_positions(planned, traj.q)
+    tcp = tcp_positions(planned, traj.q) if traj is not None else np.zeros((0, 3))
     legend = []
     for kind, polylines in _seam_polylines(planned, tcp).items():
         if not polylines:
@@ -512,9 +564,10 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
         # the total, not a per-seam length: "2 x 520 mm" read as two seams of 520 mm each
         legend.append((SEAM_TITLES[kind], SEAM_COLOURS[kind],
                        f"{count} {'seam' if count == 1 else 'seams'}, {length_mm:.1f} mm in all"))
-    trace = _thin(tcp, TRACE_STEP_M)
-    items.append(SceneItem("trace", "trace", "tcp", "line", trace, None, TRACE_COLOUR))
-    legend.append(("TCP trace (planned)", TRACE_COLOUR, f"{len(traj.t)} samples"))
+    if traj is not None:
+        trace = _thin(tcp, TRACE_STEP_M)
+        items.append(SceneItem("trace", "trace", "tcp", "line", trace, None, TRACE_COLOUR))
+        legend.append(("TCP trace (planned)", TRACE_COLOUR, f"{len(traj.t)} samples"))
 
     for name, (v, f, colour) in robot_link_meshes(robot).items():
         items.append(SceneItem(f"{_body_path(name)}/body", "robot", name, "mesh", v, f, colour))
@@ -533,7 +586,7 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
         items.append(SceneItem(f"{_body_path('tool0')}/collision/torch{k}", "collision", body.name, "mesh", v, f,
                                BODY_COLOUR, 0.35))
 
-    alerts = margin_alerts(planned)
+    alerts = margin_alerts(planned) if traj is not None else ()
     if alerts:
         r = 0.010
         for colour, which in ((MARKER_COLOUR, [a for a in alerts if not a.failed]),
@@ -550,11 +603,26 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
                  f"on {planned.motions[a.motion].role.value.replace('_', ' ')} at t = {a.t_s:.2f} s")
             )
 
-    frame_t, frame_q = _frames(traj, fps)
+    marks, banner = (), ""
+    if failed:
+        marks = failure_marks(planned)
+        items.extend(_failure_items(robot, cell, marks))
+        report = planned.report
+        banner = (f"plan failed: {len(report.failures)} check(s) failed on {robot.name}"
+                  f"{f' (planning stopped at the {report.stopped_at})' if report.stopped_at else ''}; "
+                  f"shown: the seams, what was planned, and the robot at each failure")
+        for m in marks:
+            legend.append((f"FAIL {m.number} {m.check}", COLLISION_COLOUR, m.text))
+
+    if traj is not None:
+        frame_t, frame_q = _frames(traj, fps)
+    else:
+        frame_t, frame_q = np.zeros(1), np.asarray(cell.home_q, dtype=float)[None, :]
     frames = robot.link_frames(frame_q)
     poses = frames[:, 1:]  # the bodies of LINK_NAMES; the base does not move
     moving = tuple(_body_path(name) for name in LINK_NAMES)
-    # the camera sees the joints and every link solid (its ends, a radius out along each base axis), in every key frame
+    # the cell's camera sees the joints and every link solid (its ends, a radius out along each base
+    # axis), in every key frame; the default camera frames the part and its seams
     reach = np.concatenate([np.zeros((1, 3)), np.eye(3), -np.eye(3)])
     ends = [
         frames[::4, s.link, :3, :3] @ p + frames[::4, s.link, :3, 3] + s.radius * r
@@ -562,15 +630,22 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
     ]
     robot_points = np.concatenate([poses[:, :, :3, 3].reshape(-1, 3)] + ends)
     if not part_points:
-        part_points.append(tcp)
-    target, eye = _camera(np.concatenate(part_points), robot_points)
-    cycle = planned.report.cycle_time_s if planned.report.cycle_time_s is not None else float(traj.t[-1] - traj.t[0])
-    summary = (
-        f"{html.escape(os.path.basename(planned.source_file))} on {html.escape(getattr(robot, 'model', robot.name))}: "
-        f"cycle {cycle:.2f} s; lengths in mm"
-    )
+        part_points.append(tcp if len(tcp) else robot_points)
+    part = np.concatenate(part_points)
+    centre = 0.5 * (part.min(axis=0) + part.max(axis=0))
+    around = centre + PART_VIEW_MIN_M * np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)])
+    target, eye = _camera(np.concatenate([part, around]), aim_points=part, fill=PART_FILL)
+    cell_target, cell_eye = _camera(np.concatenate([part, robot_points]), aim_points=part,
+                                    lift_to=float(robot_points[:, 2].max()))
+    name = html.escape(os.path.basename(planned.source_file))
+    model = html.escape(getattr(robot, "model", robot.name))
+    if failed:
+        summary = f"{name} on {model}: PLAN FAILED, no program can be made; lengths in mm"
+    else:
+        cycle = planned.report.cycle_time_s if planned.report.cycle_time_s is not None else float(traj.t[-1] - traj.t[0])
+        summary = f"{name} on {model}: cycle {cycle:.2f} s; lengths in mm"
     return Scene(
-        title=f"cad2robot preview: {planned.name}",
+        title=f"cad2robot preview: {planned.name}" + (" (plan failed)" if failed else ""),
         items=tuple(items),
         frame_t=frame_t,
         frame_q=frame_q,
@@ -581,6 +656,67 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
         legend=tuple(legend),
         alerts=alerts,
         summary=summary,
+        cell_camera_target=cell_target,
+        cell_camera_position=cell_eye,
+        failed=failed,
+        failure_marks=marks,
+        failure_banner=banner,
+        chart=joint_chart(planned, marks),
     )
 
 
+def failure_marks(planned: PlannedProgram) -> tuple[FailureMark, ...]:
+    """The failures of a failed plan's report, numbered, each at its TCP in the base frame (when known)."""
+    wobj = planned.cell.wobj
+    out = []
+    for k, f in enumerate(planned.report.failures, start=1):
+        position = None if f.tcp_m is None else _apply(wobj, np.asarray(f.tcp_m, dtype=float)[None, :])[0]
+        what = f.axis.text() if f.axis is not None else _failure_what(f)
+        out.append(FailureMark(k, f.check, f.message, f"{k} {f.check}: {what}", position,
+                               None if f.q is None else np.asarray(f.q, dtype=float), f.t_s,
+                               None if f.axis is None else f.axis.axis))
+    return tuple(out)
+
+
+def _failure_what(f) -> str:
+    """The failure's text without its place and its hint: "torch pose out of reach"."""
+    text = f.message.rsplit(" (", 1)[0] if f.message.endswith(")") else f.message
+    return text.split(": ", 1)[1] if ": " in text else text
+
+
+def _failure_items(robot, cell, marks) -> list[SceneItem]:
+    """A red box at each failure's TCP, and the robot posed at the first failures (red, see-through)."""
+    items = []
+    placed = [m for m in marks if m.position is not None]
+    if placed:
+        r = FAILURE_MARKER_M
+        v, f = _merge([_box(m.position - r, m.position + r) for m in placed])
+        items.append(SceneItem("plan_failures/markers", "failure", "markers", "mesh", v, f, COLLISION_COLOUR))
+    bodies = robot_link_meshes(robot)
+    arm = robot.geometry.c2 + robot.geometry.c3
+    torch = _merge([(v, f) for v, f, _ in torch_meshes(cell.tool.tcp, arm)])
+    posed = [m for m in marks if m.q is not None][:MAX_FAILURE_POSES]
+    for m in posed:
+        frames = robot.link_frames(m.q)
+        meshes = [(_apply(frames[BODY_NAMES.index(name)], v), f) for name, (v, f, _) in bodies.items()]
+        meshes.append((_apply(frames[-1], torch[0]), torch[1]))
+        v, f = _merge(meshes)
+        items.append(SceneItem(f"plan_failures/pose{m.number}", "failure", f"robot at failure {m.number}", "mesh",
+                               v, f, COLLISION_COLOUR, FAILED_POSE_OPACITY))
+    return items
+
+
+def joint_chart(planned: PlannedProgram, marks=()) -> JointChart | None:
+    """Each axis' angle and speed along the trajectory (at most CHART_POINTS samples a series, the
+    trajectory's own samples taken evenly, its first and last kept), with the robot's limits."""
+    traj, robot = planned.trajectory, planned.robot
+    if traj is None or len(traj.t) < 1:
+        return None
+    n = len(traj.t)
+    idx = np.unique(np.linspace(0, n - 1, min(n, CHART_POINTS)).round().astype(int))
+    # the fastest sample of each axis is kept, so that a peak is not lost between the samples taken
+    idx = np.union1d(idx, np.argmax(np.abs(traj.qd), axis=0))
+    chart_marks = tuple((float(m.t_s), m.axis, m.number) for m in marks if m.t_s is not None)
+    return JointChart(t=np.asarray(traj.t, dtype=float)[idx], angle_deg=rad_to_deg(traj.q[idx]),
+                      speed_deg_s=rad_to_deg(traj.qd[idx]), angle_limits_deg=rad_to_deg(robot.joint_limits),
+                      speed_limits_deg_s=rad_to_deg(robot.velocity_limits), marks=chart_marks)

@@ -9,6 +9,7 @@ import asyncio
 import contextlib
 import html
 import io
+import json
 import os
 import sys
 import threading
@@ -22,6 +23,7 @@ from compiler.program import PlannedProgram
 from cad2robot.core.files import OutputError, write_atomically
 from cad2robot.core.spatial import quaternion_xyzw
 
+from .chart import chart_html
 from .scene import FPS, PreviewError, Scene, SceneItem, build_scene
 
 LOCALHOST = "127.0.0.1"
@@ -108,34 +110,94 @@ def _send_single_precision(vis, command) -> None:
 
 
 def legend_html(scene: Scene) -> str:
-    """An HTML overlay (top left) naming each colour, with lengths in mm."""
+    """An HTML overlay (top left) naming each colour, with lengths in mm; for a failed plan, a red line
+    saying so first, and each failure (numbered as its marker) with its text."""
     rows = "".join(
         f'<div><span style="display:inline-block;width:12px;height:12px;margin-right:6px;'
         f'vertical-align:middle;background:#{colour:06x}"></span>{html.escape(title)}'
-        f'<span style="color:#555"> &mdash; {detail}</span></div>'
+        f'<span style="color:#555"> &mdash; {html.escape(detail)}</span></div>'
         for title, colour, detail in scene.legend
     )
+    banner = ""
+    if scene.failed:
+        banner = ('<div id="cad2robot-plan-failed" style="color:#fff;background:#c62828;font-weight:bold;'
+                  f'padding:2px 6px;margin:2px 0;border-radius:3px">{html.escape(scene.failure_banner)}</div>')
     return (
         '<div id="cad2robot-legend" style="position:absolute;left:8px;top:8px;z-index:10;'
         "background:rgba(255,255,255,0.85);padding:6px 10px;border-radius:4px;"
-        'font:12px/1.5 sans-serif;color:#111;pointer-events:none;max-width:45vw">'
-        f"<div style=\"font-weight:bold\">{html.escape(scene.title)}</div>"
+        'font:12px/1.5 sans-serif;color:#111;pointer-events:none;max-width:45vw;max-height:70vh;overflow:hidden">'
+        f"<div style=\"font-weight:bold\">{html.escape(scene.title)}</div>{banner}"
         f"<div style=\"color:#555\">{scene.summary}</div>{rows}</div>"
     )
 
 
+def _three(point) -> str:
+    """A base-frame point in three.js world coordinates (meshcat's z-up root turns x, y, z into x, z, -y)."""
+    x, y, z = (float(c) for c in point)
+    return f"[{x:.6f}, {z:.6f}, {-y:.6f}]"
+
+
 def camera_script(scene: Scene) -> str:
-    """Aim meshcat's orbit controls at the scene's camera target (three.js world coordinates)."""
+    """Aim meshcat's orbit controls at the scene's camera target (three.js world coordinates), and the
+    view buttons: "frame the part" (the default view) and "frame the cell" (robot and part)."""
     x, y, z = (float(c) for c in scene.camera_target)
+    views = {"part": (scene.camera_position, scene.camera_target)}
+    if scene.cell_camera_position is not None:
+        views["cell"] = (scene.cell_camera_position, scene.cell_camera_target)
+    table = ",".join(f'"{name}": {{"eye": {_three(eye)}, "target": {_three(target)}}}'
+                     for name, (eye, target) in views.items())
+    buttons = "".join(
+        f'<button id="cad2robot-view-{name}" type="button" onclick="cad2robotFrame(\'{name}\')">'
+        f"frame the {name}</button>" for name in views
+    )
     return (
         "<script>viewer.controls.target.set(" f"{x:.6f}, {z:.6f}, {-y:.6f}" ");"
         "viewer.controls.update();viewer.set_dirty();</script>"
+        '<div id="cad2robot-views" style="position:absolute;left:8px;bottom:8px;z-index:11;font:12px sans-serif">'
+        f"{buttons}</div>"
+        f"<script>var cad2robotViews = {{{table}}};"
+        "function cad2robotFrame(name) {"
+        " var v = cad2robotViews[name];"
+        ' viewer.set_property(["Cameras", "default", "rotated", "<object>"], "position", v.eye);'
+        " viewer.controls.target.set(v.target[0], v.target[1], v.target[2]);"
+        " viewer.controls.update(); viewer.set_dirty(); }</script>"
+    )
+
+
+def failure_labels_script(scene: Scene) -> str:
+    """Labels on the failure markers of a failed plan ("1 joint_limit: axis 4 at ..."), kept on their
+    markers by projecting them with meshcat's camera every frame."""
+    marks = [m for m in scene.failure_marks if m.position is not None]
+    if not marks:
+        return ""
+    data = ",".join(f'{{"p": {_three(m.position)}, "text": {json.dumps(m.short)}, "n": {m.number}}}' for m in marks)
+    return (
+        "<script>(function () {"
+        f" var marks = [{data}];"
+        ' var pane = document.getElementById("meshcat-pane");'
+        " var labels = marks.map(function (m) {"
+        '  var d = document.createElement("div"); d.className = "cad2robot-failure-label";'
+        '  d.setAttribute("data-failure", m.n); d.textContent = m.text;'
+        '  d.style.cssText = "position:absolute;z-index:9;pointer-events:none;font:11px sans-serif;color:#fff;'
+        'background:rgba(198,40,40,0.9);padding:1px 4px;border-radius:3px;white-space:nowrap;transform:translate(8px,-50%)";'
+        "  document.body.appendChild(d); return d; });"
+        " function place() {"
+        "  var cam = viewer.camera, w = pane.clientWidth, h = pane.clientHeight;"
+        "  marks.forEach(function (m, i) {"
+        "   var v = new MeshCat.THREE.Vector3(m.p[0], m.p[1], m.p[2]).project(cam);"
+        "   var shown = v.z < 1 && Math.abs(v.x) <= 1 && Math.abs(v.y) <= 1;"
+        '   labels[i].style.display = shown ? "block" : "none";'
+        '   labels[i].style.left = ((v.x + 1) / 2 * w) + "px"; labels[i].style.top = ((1 - v.y) / 2 * h) + "px"; });'
+        "  requestAnimationFrame(place); }"
+        " place(); })();</script>"
     )
 
 
 def page_extra(scene: Scene) -> str:
-    """What our pages add to meshcat's: the legend and the camera aim."""
-    return legend_html(scene) + camera_script(scene)
+    """What our pages add to meshcat's: the legend, the camera aim and view buttons, the failure
+    labels and the joint chart (open by default for a failed plan)."""
+    return (legend_html(scene) + camera_script(scene) + failure_labels_script(scene)
+            + chart_html(scene.chart, open_=scene.failed))
 
 
 def _dress(page: str, scene: Scene) -> str:
