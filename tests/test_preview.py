@@ -829,6 +829,224 @@ def test_live_page_gets_the_scene_over_the_websocket_and_moves(chromium_exe, pla
     assert (np.abs(first - second).sum(axis=2) > 30).sum() > 500
 
 
+# ---------------------------------------------------------------------------- failing plans, joint chart, camera
+
+
+def failing_plan(margin_deg: float = 60.0):
+    """The book's sample planned with a joint-limit margin no pose of it keeps: (partial plan, error)."""
+    import cad2robot
+    from compiler.errors import PlanningError
+
+    program = cad2robot.load(BOOK)
+    cell = cad2robot.load_cell("irb1400", thresholds={"joint_limit_margin_deg": margin_deg})
+    with pytest.raises(PlanningError) as info:
+        cad2robot.plan(program, cell)
+    assert info.value.partial is not None
+    return info.value.partial, info.value
+
+
+@pytest.fixture(scope="module")
+def failing():
+    return failing_plan()
+
+
+def test_a_failing_plan_is_shown_with_the_robot_and_a_marker_at_each_failure(failing):
+    planned, error = failing
+    sc = preview.build_scene(planned)
+    assert sc.failed and "plan failed" in sc.failure_banner and f"{len(error.failures)} check(s)" in sc.failure_banner
+    assert {it.kind for it in sc.items if it.group == "seam"} >= {"weld", "approach", "escape"}
+    marks = sc.failure_marks
+    assert [m.text for m in marks] == [f.message for f in error.failures]
+    wobj = planned.cell.wobj
+    boxes = sc.item("plan_failures/markers").vertices.reshape(-1, 8, 3).mean(axis=1)
+    for m, f in zip(marks, error.failures):
+        # the marker at the failure's TCP (work object -> base frame), the legend row with its text
+        np.testing.assert_allclose(m.position, wobj[:3, :3] @ np.array(f.tcp_m) + wobj[:3, 3], atol=1e-12)
+        assert np.linalg.norm(boxes - m.position, axis=1).min() < 1e-12
+        assert (f"FAIL {m.number} {f.check}", preview.scene.COLLISION_COLOUR, f.message) in sc.legend
+        if f.axis is not None:
+            assert f.axis.text() in m.short
+    # the robot posed at a failure: its torch tip (the TCP) at the marker, its links where FK puts them
+    posed = [m for m in marks if m.q is not None][: preview.scene.MAX_FAILURE_POSES]
+    assert posed
+    for m in posed:
+        pose = sc.item(f"plan_failures/pose{m.number}").vertices
+        assert np.linalg.norm(pose - m.position, axis=1).min() < 1e-9
+        wrist = planned.robot.link_frames(m.q)[4, :3, 3]
+        assert np.linalg.norm(pose - wrist, axis=1).min() < 0.2  # the wrist's solid around the wrist centre
+    html = preview.legend_html(sc)
+    assert 'id="cad2robot-plan-failed"' in html and "plan failed" in html
+
+
+def _chart_values(svg: str, axis: int, quantity: str):
+    """The series of one panel read back through its limit lines: (x px, value) pairs."""
+    panel = re.search(rf'<g class="panel" data-axis="{axis}" data-quantity="{quantity}">(.*?)</g>', svg).group(1)
+    limits = [(float(v), float(y)) for v, y in
+              re.findall(r'class="limit"[^>]*data-value="([-0-9.]+)"[^>]*y1="([-0-9.]+)"', panel)]
+    (v0, y0), (v1, y1) = limits
+    points = re.search(r'<polyline class="series"[^>]*points="([^"]*)"', panel).group(1)
+    xy = np.array([[float(c) for c in pt.split(",")] for pt in points.split()])
+    return xy[:, 0], v0 + (xy[:, 1] - y0) * (v1 - v0) / (y1 - y0), [v for v, _ in limits]
+
+
+def test_joint_chart_has_one_series_per_axis_with_its_limits_and_marks_the_failures(failing):
+    from cad2robot.preview.chart import chart_svg
+
+    planned, error = failing
+    sc = preview.build_scene(planned)
+    svg = chart_svg(sc.chart)
+    for quantity in ("angle", "speed"):
+        assert len(re.findall(rf'<polyline class="series" data-axis="\d" data-quantity="{quantity}"', svg)) == 6
+    limits = np.degrees(planned.robot.joint_limits)
+    speeds = np.degrees(planned.robot.velocity_limits)
+    traj = planned.trajectory
+    for axis in range(1, 7):
+        x, angle, angle_limits = _chart_values(svg, axis, "angle")
+        assert angle_limits == pytest.approx(list(limits[axis - 1]), abs=1e-3)
+        # the series is the trajectory's angle (to the drawing's pixel rounding: 0.1 px of a 46 px panel)
+        t = sc.chart.t
+        expected = np.degrees(np.interp(t, traj.t, traj.q[:, axis - 1]))
+        span = (limits[axis - 1, 1] - limits[axis - 1, 0]) * 1.1
+        assert np.abs(angle - expected).max() <= span * 0.1 / 46 * 1.5 + 1e-6
+        _, speed, speed_limits = _chart_values(svg, axis, "speed")
+        assert speed_limits == pytest.approx([-speeds[axis - 1], speeds[axis - 1]], abs=1e-3)
+        assert np.abs(speed).max() == pytest.approx(np.degrees(np.abs(traj.qd[:, axis - 1]).max()), rel=0.05, abs=1.0)
+    # a red line at every failure that was timed, in every panel
+    timed = [m for m in sc.failure_marks if m.t_s is not None]
+    assert timed
+    for m in timed:
+        assert len(re.findall(rf'class="failure-mark" data-failure="{m.number}" data-t="{m.t_s:.4f}"', svg)) == 12
+
+
+PROJECT_JS = """(function (paths) {
+  var T = MeshCat.THREE, cam = viewer.camera, pane = document.getElementById("meshcat-pane");
+  cam.updateMatrixWorld(); viewer.scene.updateMatrixWorld(true);
+  var xs = [], ys = [], behind = 0;
+  paths.forEach(function (p) {
+    var node = viewer.scene_tree.find(["meshcat", "cad2robot"].concat(p.split("/")));
+    node.object.traverse(function (o) {
+      if (!o.geometry || !o.geometry.attributes || !o.geometry.attributes.position) return;
+      var pos = o.geometry.attributes.position;
+      for (var i = 0; i < pos.count; i++) {
+        var v = new T.Vector3().fromBufferAttribute(pos, i).applyMatrix4(o.matrixWorld).project(cam);
+        if (v.z >= 1) { behind++; continue; }
+        xs.push((v.x + 1) / 2 * pane.clientWidth); ys.push((1 - v.y) / 2 * pane.clientHeight);
+      }
+    });
+  });
+  return {w: pane.clientWidth, h: pane.clientHeight, behind: behind, n: xs.length,
+          x0: Math.min.apply(null, xs), x1: Math.max.apply(null, xs),
+          y0: Math.min.apply(null, ys), y1: Math.max.apply(null, ys)};
+})(%s)"""
+
+BASE_JS = """(function () {
+  var v = new MeshCat.THREE.Vector3(0, 0, 0).project(viewer.camera);
+  return {x: v.x, y: v.y, z: v.z};
+})()"""
+
+
+def _evaluate(browser, expression):
+    result = browser.send("Runtime.evaluate", {"expression": expression, "returnByValue": True})
+    assert "exceptionDetails" not in result, result
+    return result["result"]["value"]
+
+
+def test_the_page_frames_the_part_and_a_button_frames_the_cell_in_headless_chromium(chromium_exe, tmp_path):
+    planned = real_plan()
+    page = tmp_path / "book.html"
+    preview.write_html(planned, page)
+    sc = preview.build_scene(planned)
+    part = [it.path for it in sc.items if it.group == "workpiece" or (it.group == "seam" and it.kind != "transit")]
+    browser = Chromium(chromium_exe)
+    try:
+        browser.open(page.as_uri())
+        browser.wait(2.0)
+        box = _evaluate(browser, PROJECT_JS % json.dumps(part))
+        base_before = _evaluate(browser, BASE_JS)
+        _evaluate(browser, 'document.getElementById("cad2robot-view-cell").click(); 1')
+        browser.wait(0.5)
+        base_after = _evaluate(browser, BASE_JS)
+        cell_box = _evaluate(browser, PROJECT_JS % json.dumps(part))
+        errors = browser.errors()
+    finally:
+        browser.close()
+    assert not errors, errors
+    assert box["n"] > 100 and box["behind"] == 0
+    # the part is in the canvas and spans a good share of it (at least 25 % of its smaller side)
+    assert 0 <= box["x0"] and box["x1"] <= box["w"] and 0 <= box["y0"] and box["y1"] <= box["h"]
+    share = max(box["x1"] - box["x0"], box["y1"] - box["y0"]) / min(box["w"], box["h"])
+    assert share >= 0.25, box
+    # "frame the cell": the robot's base comes into view, and the part (smaller now) stays in it
+    assert abs(base_after["x"]) <= 1 and abs(base_after["y"]) <= 1 and base_after["z"] < 1, base_after
+    assert base_after != base_before
+    assert 0 <= cell_box["x0"] and cell_box["x1"] <= cell_box["w"] and 0 <= cell_box["y0"] and cell_box["y1"] <= cell_box["h"]
+    assert max(cell_box["x1"] - cell_box["x0"], cell_box["y1"] - cell_box["y0"]) < share * min(box["w"], box["h"])
+
+
+def test_the_page_of_a_failing_plan_shows_the_failures_in_headless_chromium(chromium_exe, failing, tmp_path):
+    planned, error = failing
+    page = tmp_path / "failing.html"
+    preview.write_html(planned, page)
+    browser = Chromium(chromium_exe)
+    try:
+        browser.open(page.as_uri())
+        browser.wait(2.5)
+        shot = _image(browser.screenshot())
+        legend = _evaluate(browser, 'document.getElementById("cad2robot-legend").innerText')
+        labels = _evaluate(browser, """Array.from(document.querySelectorAll(".cad2robot-failure-label"))
+            .map(function (d) { var r = d.getBoundingClientRect();
+                return {text: d.textContent, shown: d.style.display !== "none", x: r.left, y: r.top}; })""")
+        chart = _evaluate(browser, """(function () {
+            var svg = document.getElementById("cad2robot-joint-chart-svg"), r = svg.getBoundingClientRect();
+            return {w: r.width, h: r.height, series: svg.querySelectorAll("polyline.series").length,
+                    limits: svg.querySelectorAll("line.limit").length,
+                    marks: svg.querySelectorAll("line.failure-mark").length}; })()""")
+        errors, urls = browser.errors(), browser.requested_urls()
+    finally:
+        browser.close()
+    assert not errors, errors
+    assert all(u.startswith(("file:", "data:")) for u in urls), [u[:80] for u in urls]  # offline
+    assert "plan failed" in legend and f"{len(error.failures)} check(s) failed" in legend
+    first = error.failures[0]
+    assert f"FAIL 1 {first.check}" in legend and first.axis.text() in legend
+    # a label on each marker, with the failure's text, on the canvas
+    placed = [f for f in error.failures if f.tcp_m is not None]
+    assert len(labels) == len(placed)
+    assert any(lab["shown"] and 0 <= lab["x"] <= shot.shape[1] and 0 <= lab["y"] <= shot.shape[0] for lab in labels)
+    assert all(f.axis.text() in lab["text"] for f, lab in zip(placed, labels) if f.axis is not None)
+    # red on the canvas: the markers and the robot posed at the failures
+    red = np.array([(preview.scene.COLLISION_COLOUR >> s) & 255 for s in (16, 8, 0)])
+    assert (np.abs(shot - red).sum(axis=2) < 90).sum() > 300
+    # the joint chart is drawn in the page (open for a failing plan): 12 series, 24 limit lines
+    assert chart["w"] > 200 and chart["h"] > 200
+    assert chart["series"] == 12 and chart["limits"] == 24 and chart["marks"] >= 12
+
+
+def test_the_live_page_of_a_failing_plan_carries_the_failures(failing):
+    planned, error = failing
+    sc = preview.build_scene(planned)
+    with preview.PreviewServer(port=0) as server:
+        server.show(sc)
+        with urllib.request.urlopen(server.url, timeout=10) as response:
+            page = response.read().decode("utf-8")
+    assert 'id="cad2robot-plan-failed"' in page and 'id="cad2robot-joint-chart-svg"' in page
+    assert json.dumps(sc.failure_marks[0].short) in page  # the marker labels' text
+
+
+def test_cli_shows_a_failing_plan_and_exits_3(tmp_path, capsys):
+    from cad2robot.cli import main
+
+    cell = tmp_path / "tight.toml"
+    text = (REPO / "compiler/data/cells/irb1400.toml").read_text()
+    cell.write_text(text.replace("joint_limit_margin_deg = 2.0", "joint_limit_margin_deg = 60.0"))
+    out = tmp_path / "failing.html"
+    assert main(["preview", str(BOOK), "--cell", str(cell), "--html", str(out)]) == 3
+    captured = capsys.readouterr()
+    assert f"wrote {out}" in captured.out and "FAIL joint_limit" in captured.out
+    assert "check(s) failed" in captured.err and captured.err.count("\n") == 1
+    assert 'id="cad2robot-plan-failed"' in out.read_text(encoding="utf-8")
+
+
 def make_screenshot(out: Path = REPO / "docs" / "preview.png", wait_s: float = 3.0) -> Path:
     """Write docs/preview.png from the real page of the book's sample (`python tests/test_preview.py`)."""
     with tempfile.TemporaryDirectory() as tmp:
