@@ -147,3 +147,28 @@ def test_an_unreachable_plan_still_reports_every_segment_with_its_place(tmp_path
         a, b = ends[f["segment"]]
         np.testing.assert_allclose(f["tcp_mm"], a + (b - a) * f["distance_mm"] / np.linalg.norm(b - a), atol=0.02)
     assert not traj.exists()  # nothing could be flown: no trajectory
+
+
+def test_a_trajectory_failure_is_placed_on_the_written_trajectory(tmp_path):
+    # 300 mm/s with the 1 mm ramp of a fine stop: the trajectory asks axis 3 for more than its acceleration
+    dxf, _ = drawing(tmp_path, speed_mm_s=300.0)
+    status, report, traj = run_check(tmp_path, dxf)
+    assert status == 3
+    assert report["stopped_at"] == "trajectory" and report["cycle_time_s"] is None
+    assert all(s["duration_s"] is not None and s["config"] for s in report["segments"])  # every segment was timed
+    rows = list(csv.reader(traj.open()))[1:]
+    t = np.array([float(r[0]) for r in rows])
+    q = np.array([[float(v) for v in r[3:9]] for r in rows])
+    # robots.toml: acceleration limit = speed limit / accel_ramp_s (no data sheet gives joint accelerations)
+    accel_limits = SPEED_LIMITS_DEG_S / ROBOTS["irb1400"]["accel_ramp_s"]
+    for f in report["failures"]:
+        assert f["check"] in ("joint_velocity", "joint_acceleration")
+        k = int(np.argmin(np.abs(t - f["t_s"])))
+        assert abs(t[k] - f["t_s"]) < 1e-4
+        np.testing.assert_allclose(q[k], f["joints_deg"], atol=2e-3)  # the joints of that very step
+        axis = int(f["axis"].split()[1]) - 1
+        if f["check"] == "joint_acceleration":
+            assert f["limit_deg_s2"] == pytest.approx(accel_limits[axis])
+            assert f["acceleration_deg_s2"] == pytest.approx(f["value"] * accel_limits[axis], rel=1e-3)
+        else:
+            assert f["limit_deg_s"] == pytest.approx(SPEED_LIMITS_DEG_S[axis])
