@@ -97,9 +97,15 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
 
     `simulate` writes the same motion with the arc never lit. Raises `EmitError` (a controller
     limit) or `CellError` (unknown target, or one for another controller without `force_target`).
+    A failed plan's partial plan (`PlanningError.partial`) is refused with `PlanningError`.
     """
+    from compiler.errors import PlanningError
     from postprocessors.errors import EmitError
 
+    if not planned.report.planned or planned.report.failures:  # fail closed: never a program from a failed plan
+        raise PlanningError(f"{planned.source_file}: the plan failed {len(planned.report.failures)} check(s); "
+                            "no program can be made from it", failures=planned.report.failures,
+                            hint="run `cad2robot check` for the list")
     _, emitter = choose_target(planned.robot, target, force_target)
     files = emitter.emit(planned, simulate=simulate)
     for name in files:

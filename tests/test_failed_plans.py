@@ -172,3 +172,17 @@ def test_a_trajectory_failure_is_placed_on_the_written_trajectory(tmp_path):
             assert f["acceleration_deg_s2"] == pytest.approx(f["value"] * accel_limits[axis], rel=1e-3)
         else:
             assert f["limit_deg_s"] == pytest.approx(SPEED_LIMITS_DEG_S[axis])
+
+
+def test_no_program_is_made_from_a_failed_plans_partial_plan(tmp_path):
+    import cad2robot
+    from compiler.errors import PlanningError
+
+    dxf, _ = drawing(tmp_path, speed_mm_s=2500.0)
+    with pytest.raises(PlanningError) as info:
+        cad2robot.plan(cad2robot.load(dxf), cad2robot.load_cell("irb1400"))
+    partial = info.value.partial
+    assert partial.trajectory is not None and partial.motions  # something was planned ...
+    for target in ("rapid", "inform"):
+        with pytest.raises(PlanningError, match="no program can be made"):  # ... but it is never emitted
+            cad2robot.emit(partial, target, force_target=True)
