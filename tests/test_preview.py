@@ -878,6 +878,20 @@ def test_a_failing_plan_is_shown_with_the_robot_and_a_marker_at_each_failure(fai
     assert 'id="cad2robot-plan-failed"' in html and "plan failed" in html
 
 
+def test_many_failures_are_all_marked_and_the_first_twenty_listed(failing):
+    planned, error = failing
+    # the failing plan's report with its failures repeated: 25 x as many, each one still a real failure record
+    many = tuple(f for _ in range(25) for f in planned.report.failures)
+    crowded = dataclasses.replace(planned, report=dataclasses.replace(planned.report, failures=many))
+    sc = preview.build_scene(crowded)
+    listed = [title for title, _, _ in sc.legend if title.startswith("FAIL ")]
+    assert len(listed) == preview.scene.MAX_FAILURES_LISTED
+    assert any(title == f"and {len(many) - 20} more failures" for title, _, _ in sc.legend)
+    placed = [f for f in many if f.tcp_m is not None]
+    assert len(sc.item("plan_failures/markers").vertices) == 8 * len(placed)  # every one has its box
+    assert preview.server.failure_labels_script(sc).count('"n": ') == 20
+
+
 def _chart_values(svg: str, axis: int, quantity: str):
     """The series of one panel read back through its limit lines: (x px, value) pairs."""
     panel = re.search(rf'<g class="panel" data-axis="{axis}" data-quantity="{quantity}">(.*?)</g>', svg).group(1)

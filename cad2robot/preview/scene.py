@@ -56,6 +56,7 @@ FIXTURE_COLOUR = 0x5B7A99
 BODY_COLOUR = 0x3FA7D6  # the torch's collision capsules (the layer "collision" in the viewer's tree)
 FAILED_POSE_OPACITY = 0.45  # the robot posed at a failure point: red, see-through
 MAX_FAILURE_POSES = 8  # robots posed at the first failures (each is a whole robot's mesh in the page)
+MAX_FAILURES_LISTED = 20  # failures named in the legend, labelled on their markers and marked in the chart
 FAILURE_MARKER_M = 0.012  # half the edge of a failure's marker box
 CHART_POINTS = 600  # samples per series in the joint chart (the trajectory taken evenly)
 PART_FILL = 0.8  # the default camera puts the part inside this share of the view
@@ -611,8 +612,11 @@ def build_scene(planned: PlannedProgram, fps: int = FPS) -> Scene:
         banner = (f"plan failed: {len(report.failures)} check(s) failed on {robot.name}"
                   f"{f' (planning stopped at the {report.stopped_at})' if report.stopped_at else ''}; "
                   f"shown: the seams, what was planned, and the robot at each failure")
-        for m in marks:
+        for m in marks[:MAX_FAILURES_LISTED]:
             legend.append((f"FAIL {m.number} {m.check}", COLLISION_COLOUR, m.text))
+        if len(marks) > MAX_FAILURES_LISTED:
+            legend.append((f"and {len(marks) - MAX_FAILURES_LISTED} more failures", COLLISION_COLOUR,
+                           "`cad2robot check` lists them all; every one has its marker"))
 
     if traj is not None:
         frame_t, frame_q = _frames(traj, fps)
@@ -716,7 +720,7 @@ def joint_chart(planned: PlannedProgram, marks=()) -> JointChart | None:
     idx = np.unique(np.linspace(0, n - 1, min(n, CHART_POINTS)).round().astype(int))
     # the fastest sample of each axis is kept, so that a peak is not lost between the samples taken
     idx = np.union1d(idx, np.argmax(np.abs(traj.qd), axis=0))
-    chart_marks = tuple((float(m.t_s), m.axis, m.number) for m in marks if m.t_s is not None)
+    chart_marks = tuple((float(m.t_s), m.axis, m.number) for m in marks[:MAX_FAILURES_LISTED] if m.t_s is not None)
     return JointChart(t=np.asarray(traj.t, dtype=float)[idx], angle_deg=rad_to_deg(traj.q[idx]),
                       speed_deg_s=rad_to_deg(traj.qd[idx]), angle_limits_deg=rad_to_deg(robot.joint_limits),
                       speed_limits_deg_s=rad_to_deg(robot.velocity_limits), marks=chart_marks)

@@ -24,7 +24,7 @@ from cad2robot.core.files import OutputError, write_atomically
 from cad2robot.core.spatial import quaternion_xyzw
 
 from .chart import chart_html
-from .scene import FPS, PreviewError, Scene, SceneItem, build_scene
+from .scene import FPS, MAX_FAILURES_LISTED, PreviewError, Scene, SceneItem, build_scene
 
 LOCALHOST = "127.0.0.1"
 
@@ -167,7 +167,7 @@ def camera_script(scene: Scene) -> str:
 def failure_labels_script(scene: Scene) -> str:
     """Labels on the failure markers of a failed plan ("1 joint_limit: axis 4 at ..."), kept on their
     markers by projecting them with meshcat's camera every frame."""
-    marks = [m for m in scene.failure_marks if m.position is not None]
+    marks = [m for m in scene.failure_marks[:MAX_FAILURES_LISTED] if m.position is not None]
     if not marks:
         return ""
     data = ",".join(f'{{"p": {_three(m.position)}, "text": {json.dumps(m.short)}, "n": {m.number}}}' for m in marks)
