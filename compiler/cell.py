@@ -201,6 +201,8 @@ class _Reader:
         if spec.kind == "string":
             if not isinstance(value, str) or not value.strip():
                 self.fail(name, f"expected a non-empty string, got {value!r}")
+            if spec.choices and value not in spec.choices:
+                self.fail(name, f"{value!r} is not one of {', '.join(repr(c) for c in spec.choices)}")
             return value
         if spec.kind == "bool":
             if not isinstance(value, bool):

@@ -27,6 +27,7 @@ class Field:
     size: int | None = None
     increasing: bool = False
     doc: str = ""
+    choices: tuple[str, ...] = ()  # for a string: the values it may take (any when empty)
 
 
 

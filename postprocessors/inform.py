@@ -57,10 +57,14 @@ CURRENT_RANGE_A = (1.0, 999.0)
 VOLTAGE_RANGE_V = (0.1, 50.0)
 # VJ= is a share of the joint speed limits, 0.01..100.00 % with two decimals ([INF] part 4, [RDK]).
 VJ_RANGE = (0.01, 100.0)
-# V= is the TCP speed in mm/s with one decimal ([INF] part 4, [IMD], [RDK] `V=100.0`). The unit is a
-# controller setting: cells set to cm/min read the same number as cm/min ([RDK] converts to cm/min
-# for such controllers), i.e. 6 times too slow: check the NX100's speed unit before running.
-V_MIN_MM_S = 0.1
+# V= is the TCP speed with one decimal ([INF] part 4, [IMD], [RDK] `V=100.0`) in the controller's
+# linear-speed unit, a pendant setting the job cannot state (REFERENCE.md section 8): mm/s, cm/min,
+# mm/min or in/min. [RDK] always writes cm/min (speed_mm_s * 60 / 10). The cell names the unit
+# ([targets.inform] speed_unit); the default mm/s is said in the job's first comment. Numbers per
+# mm/s, exact: 1 mm/s = 6 cm/min = 60 mm/min = 60 / 25.4 in/min.
+SPEED_UNITS = {"mm/s": 1.0, "cm/min": 6.0, "mm/min": 60.0, "in/min": 60.0 / 25.4}
+DEFAULT_SPEED_UNIT = "mm/s"
+V_MIN = 0.1  # the smallest V= with one decimal, in the job's unit
 
 def yaskawa_angles_deg(rotation: np.ndarray) -> np.ndarray:
     """Rx, Ry, Rz in degrees of a rotation, Yaskawa's convention: R = Rz(rz) @ Ry(ry) @ Rx(rx).
@@ -130,6 +134,8 @@ class InformEmitter(Emitter):
     settings_schema = {
         "pl_mm": Field("numbers", 0.001, 10000.0, size=8, increasing=True,
                        doc="distances of the position levels PL=1..8 in mm, as set on the controller"),
+        "speed_unit": Field("string", choices=tuple(SPEED_UNITS),
+                            doc="the controller's linear-speed unit for V= (a pendant setting); default mm/s"),
     }
 
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
@@ -187,12 +193,14 @@ class InformEmitter(Emitter):
             problems.append(EmitError(f"{where}: a program cannot start with a circular motion"))
         speed_mm_s = m_to_mm(motion.speed_m_s)
         # fail closed: a speed the job cannot write must not be raised to the smallest one it can
-        if not speed_mm_s >= V_MIN_MM_S - 1e-9:
+        if not self.speed_value(motion.speed_m_s) >= V_MIN - 1e-9:
             src = motion.source
-            problems.append(EmitError(f"TCP speed {speed_mm_s:g} mm/s is below the {V_MIN_MM_S} mm/s that INFORM's "
+            unit = self.speed_unit
+            least = V_MIN / SPEED_UNITS[unit]
+            problems.append(EmitError(f"TCP speed {speed_mm_s:g} mm/s is below the {V_MIN} {unit} that INFORM's "
                                       "V= can write", file=src.file if src else None,
                                       layer=src.layer if src else None, line=src.line if src else None,
-                                      hint="use a speed of at least 0.1 mm/s in the WELD label"))
+                                      hint=f"use a speed of at least {least:.3g} mm/s in the WELD label"))
         return problems
 
     def arc_problems(self, step) -> list[EmitError]:
@@ -243,8 +251,16 @@ class InformEmitter(Emitter):
     def vj(self, motion: Motion) -> str:
         return text.fixed(min(max(self.vj_percent(motion), VJ_RANGE[0]), VJ_RANGE[1]), 2)
 
+    @property
+    def speed_unit(self) -> str:
+        return self.setting("speed_unit", DEFAULT_SPEED_UNIT)
+
+    def speed_value(self, speed_m_s: float) -> float:
+        """A TCP speed in the job's V= unit (exact factor; printed with one decimal)."""
+        return m_to_mm(speed_m_s) * SPEED_UNITS[self.speed_unit]
+
     def v(self, motion: Motion) -> str:
-        return text.fixed(m_to_mm(motion.speed_m_s), 1)
+        return text.fixed(self.speed_value(motion.speed_m_s), 1)
 
     # ---------------------------------------------------------------- instructions
 
@@ -325,6 +341,8 @@ class InformEmitter(Emitter):
         # switch): attribute RJ and the frame the positions are relative to. The controller needs
         # Yaskawa's relative job function for it (an option on some NX100 systems).
         lines += ["///ATTR SC,RW,RJ", f"////FRAME USER {self.user_frame()}", "///GROUP1 RB1", "NOP"]
+        # first: the unit every V= of this job is written in, which the controller must be set to
+        lines.append(f"'V= unit: {self.speed_unit} (check pendant)")
         for line in self.header_comments():
             lines += self.comment_lines(line)
         lines += self.body()

@@ -159,6 +159,7 @@ EFFECTS = {
     "arc.arc_ok_input": ("irb1400", "book_linear_weld", None, "diArcOk", "program"),
     "arc.schedule_base": ("irb1500", "book_linear_weld", None, 5, "program"),
     "targets.inform.pl_mm": ("hp6", "book_linear_weld", None, [5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 640.0], "program"),
+    "targets.inform.speed_unit": ("hp6", "book_linear_weld", None, "cm/min", "program"),
     "collision.enabled": ("irb1400", "book_linear_weld", None, False, "plan"),
     "collision.torch_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:torch_clearance"),
     "collision.link_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:link_clearance"),

@@ -36,6 +36,7 @@ class Job:
     instructions: list[tuple[int, str]] = field(default_factory=list)  # (line number, text), comments excluded
     comments: list[str] = field(default_factory=list)
     date: str = ""
+    speed_unit: str = ""  # the unit of every V=, from the job's first comment
 
 
 def parse(data: bytes) -> tuple[Job, list[str]]:
@@ -135,6 +136,11 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
         if not rest or rest[0][1] != want:
             errors.append(f"line {rest[0][0] if rest else '?'}: expected {want}")
         rest = rest[1:]
+    # the job says first which unit its V= numbers are in (a controller setting the file cannot hold)
+    if rest and (m := re.fullmatch(r"'V= unit: (mm/s|cm/min|mm/min|in/min) \(check pendant\)", rest[0][1])):
+        job.speed_unit = m.group(1)
+    else:
+        errors.append(f"line {rest[0][0] if rest else '?'}: the first comment must name the V= unit")
     if not rest or rest[-1][1] != "END":
         errors.append("the job does not end with END")
     else:
