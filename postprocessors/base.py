@@ -15,7 +15,7 @@ from cad2robot.core.spatial import quaternion_wxyz
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
 from . import text
-from .errors import EmitError
+from .errors import EmitError, ZoneError
 from .lowering import (ArcChange, ArcOff, ArcOn, Move, Note, Provenance, Step, Unsupported, comment_provenance,
                        planned_moves, simulate_the_arc, stop_where_the_arc_switches, switch_the_arc)
 
@@ -79,6 +79,9 @@ class Emitter:
     # the keys of the cell's [targets.<name>] table this target reads: key -> compiler.cell.Field
     # (the cell loader checks them like every other key; read them with `self.setting(key, default)`)
     settings_schema: dict = {}
+    # the widest fly-by zone any target writes: RAPID's largest predefined zonedata, z200 (RAPID
+    # Data types, "zonedata"); a label asking for more is refused as a mistake, not clamped
+    max_zone_m = 0.200
 
     LOWERINGS = (stop_where_the_arc_switches, switch_the_arc, simulate_the_arc, comment_provenance)
 
@@ -122,6 +125,9 @@ class Emitter:
         self._point_of: dict[int, Point] = {}
         self.name_points()
         self.steps: tuple[Step, ...] = tuple(self.lower())
+        zones = self.zone_problems()
+        if zones:
+            raise ZoneError.collected(zones)
         self.prepare()
         problems = self.problems()
         if problems:
@@ -177,6 +183,39 @@ class Emitter:
                 if not (np.all(np.isfinite(target.pose)) and np.all(np.isfinite(target.q))):
                     faults.append("target with non-finite values")
             problems += [EmitError(f"{self.where(motion, index)}: {fault}") for fault in faults]
+        return problems
+
+    def zone_problems(self) -> list[ZoneError]:
+        """Every fly-by zone wider than `max_zone_m`, than its own move or than the move after it.
+
+        A zone is the radius around a target within which the robot leaves for the next one; one
+        wider than the moves on either side would cut past the targets before and after (a
+        controller shrinks it silently or stops). Refused with the label's place (exit 2), never
+        clamped: the label is what must change.
+        """
+        moves = [step for step in self.steps if isinstance(step, Move)]
+        problems = []
+        for move, after in zip(moves, moves[1:] + [None]):
+            zone_mm = m_to_mm(move.zone_m)
+            if zone_mm <= 0:
+                continue
+            here = m_to_mm(np.asarray(move.motion.target.pose, dtype=float)[:3, 3])
+            limits = [(m_to_mm(self.max_zone_m), f"the {text.trimmed(m_to_mm(self.max_zone_m), 1)} mm that "
+                       f"target {self.name} writes at most")]
+            if move.start is not None:
+                came = float(np.linalg.norm(here - m_to_mm(np.asarray(move.start.pose)[:3, 3])))
+                limits.append((came, f"its own move ({text.trimmed(came, 2)} mm)"))
+            if after is not None:
+                goes = float(np.linalg.norm(m_to_mm(np.asarray(after.motion.target.pose)[:3, 3]) - here))
+                limits.append((goes, f"the {text.trimmed(goes, 2)} mm to the next target"))
+            for limit, what in limits:
+                if zone_mm > limit + 1e-6:
+                    src = move.motion.source
+                    problems.append(ZoneError(
+                        f"{self.where(move.motion, move.index)}: zone {text.trimmed(zone_mm, 3)} mm is wider than "
+                        f"{what}", file=src.file if src else None,
+                        hint="give a smaller zone in the WELD label (0 stops at the point)"))
+                    break
         return problems
 
     def problems(self) -> list[EmitError]:

@@ -42,3 +42,12 @@ class EmitError(Cad2RobotError):
         if more > 0:
             shown += f"; and {more} more"
         return cls(f"{len(texts)} problems: {shown}", problems=texts)
+
+
+class ZoneError(EmitError):
+    """A label's fly-by zone the path cannot hold: wider than the cap or than the moves around its point.
+
+    Bad input (the WELD label), so exit status 2; every such zone is listed, like any `EmitError`.
+    """
+
+    exit_code = 2

@@ -231,7 +231,9 @@ class InformEmitter(Emitter):
         angles = yaskawa_angles_deg(np.asarray(target.pose)[:3, :3])
         return ",".join([text.fixed(v, 3) for v in xyz] + [text.fixed(v, 4) for v in angles])
 
-    def pl(self, zone_m: float) -> int:
+    def pl(self, zone_m: float, weld: bool = False) -> int:
+        """The position level of a zone: the widest level not wider than it (the corner is cut no
+        more than asked); on a weld at least PL=1, as a zone > 0 asks for no stop with the arc on."""
         zone_mm = m_to_mm(zone_m)
         if zone_mm <= 0:
             return 0
@@ -240,7 +242,7 @@ class InformEmitter(Emitter):
         for n, distance in enumerate(table, start=1):
             if distance <= zone_mm + 1e-9:
                 level = n
-        return level
+        return max(level, 1) if weld else level
 
     def vj_percent(self, motion: Motion) -> float | None:
         fraction = motion.joint_speed_fraction
@@ -292,17 +294,24 @@ class InformEmitter(Emitter):
         return [f"MOVJ {self.point(motion.target).name} VJ={self.vj(motion)} PL={self.pl(move.zone_m)}"]
 
     def linear_motion(self, motion, move):
-        return [f"MOVL {self.point(motion.target).name} V={self.v(motion)} PL={self.pl(move.zone_m)}"]
+        return [f"MOVL {self.point(motion.target).name} V={self.v(motion)} PL={self.pl(move.zone_m, motion.arc_on)}"]
+
+    @staticmethod
+    def passing_level(motion) -> int:
+        """PL of the points a step passes on its way (arc start, circle point, junction): 1 on a weld,
+        so the arc burns on without a stop there; 0 (a stop, harmless) with the arc off."""
+        return 1 if motion.arc_on else 0
 
     def circular_motion(self, motion, move):
         """MOVC needs three consecutive points: arc start (where the robot is), circle point, end."""
         speed = self.v(motion)
-        return [f"MOVC {self.point(move.start).name} V={speed} PL=0",
-                f"MOVC {self.point(motion.via).name} V={speed} PL=0",
-                f"MOVC {self.point(motion.target).name} V={speed} PL={self.pl(move.zone_m)}"]
+        passing = self.passing_level(motion)
+        return [f"MOVC {self.point(move.start).name} V={speed} PL={passing}",
+                f"MOVC {self.point(motion.via).name} V={speed} PL={passing}",
+                f"MOVC {self.point(motion.target).name} V={speed} PL={self.pl(move.zone_m, motion.arc_on)}"]
 
     def step_junction(self, step: Junction) -> list[str]:
-        return [f"MOVL {self.point(step.at).name} V={self.v(step.motion)} PL=0"]
+        return [f"MOVL {self.point(step.at).name} V={self.v(step.motion)} PL={self.passing_level(step.motion)}"]
 
     def arc_tags(self, values) -> str:
         return f"AC={int(round(values.current_a))} AV={text.fixed(values.voltage_v, 1)}"

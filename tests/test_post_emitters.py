@@ -255,7 +255,7 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
         "ARCON AC=150 AV=21.3",
         "MOVL C00003 V=10.0 PL=0",
         "ARCSET AC=160 AV=22.0",
-        "MOVC C00003 V=8.0 PL=0", "MOVC C00004 V=8.0 PL=0", "MOVC C00005 V=8.0 PL=0",
+        "MOVC C00003 V=8.0 PL=1", "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=0",  # passed with the arc on
         "ARCOF",
         "MOVL C00006 V=100.0 PL=3",  # 50 mm zone: PL3
         "MOVJ C00000 VJ=50.00 PL=0",
@@ -293,10 +293,10 @@ def test_jbi_separates_two_arcs_in_a_row_with_a_linear_step_at_the_junction():
     assert jbi_check.check(data) == []
     moves = [l for l in data.decode("ascii").split("\r\n") if l.startswith(("MOVL", "MOVC"))]
     at = moves.index("MOVC C00005 V=8.0 PL=0")  # end of the first arc
-    assert moves[at + 1:at + 5] == ["MOVL C00005 V=8.0 PL=0", "MOVC C00005 V=8.0 PL=0",
-                                    "MOVC C00004 V=8.0 PL=0", "MOVC C00003 V=8.0 PL=0"]
+    assert moves[at + 1:at + 5] == ["MOVL C00005 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=1",
+                                    "MOVC C00004 V=8.0 PL=1", "MOVC C00003 V=8.0 PL=0"]
     # the checker refuses the two runs written back to back
-    joined = data.decode("ascii").replace("MOVL C00005 V=8.0 PL=0\r\n", "", 1).encode("ascii")
+    joined = data.decode("ascii").replace("MOVL C00005 V=8.0 PL=1\r\n", "", 1).encode("ascii")
     assert any("separate the arcs" in e for e in jbi_check.check(joined))
 
 
@@ -400,7 +400,7 @@ def test_arla_checker_rejects_broken_programs(programs, broken, message):
     (lambda t: t.replace("\r\n", "\n"), "CRLF"),
     (lambda t: t.replace("MOVL C00002", "MOVL C00042"), "C00042 is not defined"),
     (lambda t: t.replace("C00003=", "C00009=", 1), "out of order"),
-    (lambda t: t.replace("MOVC C00004 V=8.0 PL=0\r\n", ""), "threes"),
+    (lambda t: t.replace("MOVC C00004 V=8.0 PL=1\r\n", ""), "threes"),
     (lambda t: t.replace("ARCOF\r\n", ""), "still on"),
     (lambda t: t.replace("AC=150", "AC=1500"), "ARCON"),
     (lambda t: t.replace("VJ=50.00", "VJ=50"), "unknown instruction"),
@@ -475,6 +475,11 @@ def test_random_programs_read_back_as_planned_on_every_target(data):
                               via=random_target() if kind is MotionKind.CIRCULAR else None,
                               joint_speed_fraction=data.draw(st.floats(0.01, 1.0))))
     motions.append(base.motions[-1])
+    # a zone is at most the moves on either side of its point (wider ones are refused: test_post_inform)
+    at = [m_to_mm(np.asarray(m.target.pose)[:3, 3]) for m in motions]
+    for i in range(1, len(motions) - 1):
+        room = min(np.linalg.norm(at[i] - at[i - 1]), np.linalg.norm(at[i + 1] - at[i])) / 1000.0
+        motions[i] = dataclasses.replace(motions[i], zone_m=min(motions[i].zone_m, 0.5 * room))
     planned = dataclasses.replace(base, motions=tuple(motions))
     for simulate in (False, True):
         assert_matches_plan(planned, target, emit(planned, target, simulate), simulate=simulate)
