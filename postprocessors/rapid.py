@@ -376,7 +376,16 @@ class RapidEmitter(Emitter):
         title = ("SIMULATION, arc off: " if self.simulate else "cad2robot: ") + self.planned.name
         lines.append(f"{INDENT * 2}TPWrite {text.rapid_string(title)};")
         lines += [f"{INDENT * 2}ConfJ \\On;", f"{INDENT * 2}ConfL \\On;"]
+        io_arc = self.flavour == "io" and not self.simulate and self.burns_the_arc()
+        if io_arc:
+            # a run stopped with the arc on (fault, stop, PP moved) must not start with it still on
+            lines += [self.comment("arc output off before the first motion"), f"{INDENT * 2}weld_off;"]
         lines += self.body()
+        if io_arc:
+            # any error (the arc not established within 2 s, a move that fails) puts the arc out, then
+            # stops the program as it would have without the handler
+            lines += [f"{INDENT}ERROR", self.comment("the arc goes out before the error stops the program"),
+                      f"{INDENT * 2}weld_off;", f"{INDENT * 2}RAISE;"]
         lines.append(f"{INDENT}ENDPROC")
         if self.flavour == "io" and not self.simulate and self.burns_the_arc():
             lines += [""] + self.weld_procedures()

@@ -55,20 +55,22 @@ def read_rapid(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], dict]:
     for m in re.finditer(r"CONST jointtarget (\w+):=\[(.*)\];", text):
         points[m.group(1)] = ReadPoint(joints_deg=np.array(_floats(m.group(2))[0:6]))
     data_decl = {m.group(2): m.group(3) for m in re.finditer(r"CONST (speeddata|zonedata) (\w+):=\[(.*)\];", text)}
-    main = text[text.index("PROC main()"):]
+    # the program's procedure: the first PROC of the module (named after the program)
+    main = text[text.index("\n  PROC ") + 1:]
     main = main[:main.index("ENDPROC")]
+    main = main.split("\n  ERROR\n")[0]  # the error handler runs only on an error
     moves: list[Move] = []
     lit = False
     for line in main.splitlines():
         line = line.strip()
-        if not line or line.startswith("!"):
+        if not line or line.startswith("!") or line.startswith("PROC "):
             continue
         word = re.match(r"[A-Za-z_]\w*", line).group(0)
         if word == "weld_on":
             assert not lit, "weld_on while lit"
             lit = True
         elif word == "weld_off":
-            assert lit, "weld_off while off"
+            assert lit or not moves, "weld_off while off (other than the reset before the first motion)"
             lit = False
         elif word in RAPID_MOVES:
             args = [a.strip() for a in line[len(word):].rstrip(";").split(",")]

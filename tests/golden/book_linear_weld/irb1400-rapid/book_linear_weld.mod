@@ -18,6 +18,8 @@ MODULE book_linear_weld
     TPWrite "cad2robot: book_linear_weld";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -34,6 +36,10 @@ MODULE book_linear_weld
     MoveL p4, sp100, z50, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
   ENDPROC
 
   PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)

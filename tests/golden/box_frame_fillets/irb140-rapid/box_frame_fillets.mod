@@ -81,6 +81,8 @@ MODULE box_frame_fillets
     TPWrite "cad2robot: box_frame_fillets";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -233,6 +235,10 @@ MODULE box_frame_fillets
     MoveJ p66, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
   ENDPROC
 
   PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)

@@ -64,6 +64,8 @@ MODULE insert_weld_grou
     TPWrite "cad2robot: insert_weld_groups";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -174,6 +176,10 @@ MODULE insert_weld_grou
     MoveL p45, sp150, z5, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
   ENDPROC
 
   PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
