@@ -92,16 +92,20 @@ def choose_target(robot, target: str | None = None, force: bool = False):
     return name, emitter
 
 
-def emit(planned, target: str | None = None, simulate: bool = False, *, force_target: bool = False) -> dict[str, bytes]:
+def emit(planned, target: str | None = None, simulate: bool = False, *, force_target: bool = False,
+         name: str | None = None, main: bool = False) -> dict[str, bytes]:
     """The program files of a plan: {file name: exact bytes}. Default target: the robot's language.
 
-    `simulate` writes the same motion with the arc never lit. Raises `EmitError` (a controller
-    limit) or `CellError` (unknown target, or one for another controller without `force_target`).
+    `simulate` writes the same motion with the arc never lit (under its own name). `name` is the
+    program's name (module, routine, file), held to the target's rules; `main` adds a RAPID `main`
+    that calls it. Raises `EmitError` (a controller limit; exit 2 for a zone or an option the target
+    cannot take) or `CellError` (unknown target, or one for another controller without `force_target`).
     """
     from postprocessors.errors import EmitError
 
     _, emitter = choose_target(planned.robot, target, force_target)
-    files = emitter.emit(planned, simulate=simulate)
+    options = {key: value for key, value in (("name", name), ("main", main)) if value}
+    files = emitter.emit(planned, simulate=simulate, **options)
     for name in files:
         if Path(name).name != name or name in ("", ".", ".."):
             raise EmitError(f"target produced the file name {name!r}, which is not a plain file name",
@@ -117,14 +121,42 @@ class CompileResult:
     written: tuple[Path, ...]
 
 
+def refuse_overwriting_another_program(outputs: dict) -> None:
+    """`OutputError` when a program file would replace a file that holds another program.
+
+    Every program carries its id (`postprocessors.base.PROGRAM_ID`): a file of the same drawing
+    and name is replaced (compiled again), any other file of that name is left alone and refused,
+    so two drawings whose names meet after the target's cut can never overwrite each other.
+    """
+    from cad2robot.core.files import OutputError
+    from postprocessors.base import program_id_of
+
+    for path, data in outputs.items():
+        path = Path(path)
+        new = program_id_of(data) if isinstance(data, bytes) else None
+        if new is None or not path.exists():
+            continue
+        try:
+            old = program_id_of(path.read_bytes())
+        except OSError as error:
+            raise OutputError(f"cannot read {path} to see what it holds: {error.strerror or error}") from None
+        if old != new:
+            held = "another cad2robot program" if old else "a file that cad2robot did not write"
+            raise OutputError(f"{path} already holds {held}; it is not overwritten",
+                              hint="write into another folder (-o), give the program another --name, or remove "
+                                   "the file")
+
+
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, simulate: bool = False, force_target: bool = False, report=None, trajectory=None,
-            preview=None, progress=None, reader_options: dict | None = None) -> CompileResult:
+            preview=None, progress=None, reader_options: dict | None = None, name: str | None = None,
+            main: bool = False) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
-    file fails none is left. `cell` is a loaded `Cell`; otherwise `cell_file` or the robot's
-    default cell is read. `report`, `trajectory` and `preview` are extra output paths.
+    file fails none is left; a program file that would replace another program is refused
+    (`OutputError`). `cell` is a loaded `Cell`; otherwise `cell_file` or the robot's default cell is
+    read. `name` / `main` as in `emit`. `report`, `trajectory` and `preview` are extra output paths.
     """
     from compiler.report import report_text, trajectory_text
 
@@ -133,8 +165,9 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
         cell = load_cell(robot, cell_file)
     choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
     planned = plan(program, cell, progress=progress)
-    files = emit(planned, target, simulate, force_target=force_target)
-    outputs: dict = {Path(out_dir) / name: data for name, data in files.items()}
+    files = emit(planned, target, simulate, force_target=force_target, name=name, main=main)
+    outputs: dict = {Path(out_dir) / file: data for file, data in files.items()}
+    refuse_overwriting_another_program(outputs)
     if report:
         outputs[Path(report)] = report_text(planned.report).encode("utf-8")
     if trajectory:

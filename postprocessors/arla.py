@@ -44,6 +44,8 @@ class ArlaEmitter(Emitter):
     upper_names = True
     reserved_words = frozenset(word.upper() for word in KEYWORDS) | frozenset(
         [f"DO{n}" for n in range(1, IO_COUNT + 1)] + [f"DI{n}" for n in range(1, IO_COUNT + 1)])
+    # the dialect's identifiers (docs/arla.md): 16 characters, written in capitals
+    name_rules = text.NameRules(16, upper=True, reserved=reserved_words, what="ARLA program name")
 
     def prepare(self):
         self.tool_name = self.names.take(self.cell.tool.name or "TORCH", prefix="T")
@@ -93,9 +95,6 @@ class ArlaEmitter(Emitter):
             problems.append(EmitError(f"cell arc_ok_input {arc.arc_ok_input!r} is not an S3 digital input "
                                       "(DI1..DI16)", hint='set [arc] arc_ok_input = "DI8" in the cell file'))
         return out, inp, problems
-
-    def make_program_name(self, wanted):
-        return self.names.take(wanted or "WELD", prefix="W")
 
     def point_name(self, index, motion, target, joint):
         return self.names.take("HOME" if joint else f"P{index}", prefix="P")

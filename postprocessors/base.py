@@ -5,7 +5,10 @@ Languages subclass `Emitter` and override only what differs (the sqlglot model):
 
 from __future__ import annotations
 
+import hashlib
 import math
+import os
+import re
 from dataclasses import dataclass
 
 import numpy as np
@@ -15,9 +18,20 @@ from cad2robot.core.spatial import quaternion_wxyz
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
 from . import text
-from .errors import EmitError, ZoneError
+from .errors import EmitError, OptionError, ZoneError
 from .lowering import (ArcChange, ArcOff, ArcOn, Move, Note, Provenance, Step, Unsupported, comment_provenance,
                        planned_moves, simulate_the_arc, stop_where_the_arc_switches, switch_the_arc)
+
+
+# Every program says in a header comment which drawing and program it is (`Emitter.program_id`):
+# `compile` reads it back from a file it is about to replace, and refuses to overwrite another program.
+PROGRAM_ID = re.compile(rb"cad2robot id ([0-9a-f]{8})")
+
+
+def program_id_of(data: bytes) -> str | None:
+    """The program id a program file carries, None when it has none (not written by cad2robot)."""
+    found = PROGRAM_ID.search(data)
+    return found.group(1).decode("ascii") if found else None
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,6 +89,10 @@ class Emitter:
     max_identifier = 32
     reserved_words: frozenset[str] = frozenset()
     upper_names = False
+    # what a program name may be here (length, characters, case, reserved words): `--name` is held
+    # to it, a name made from the drawing's is cut to it (text.NameRules.derived)
+    name_rules = text.NameRules(32)
+    writes_main = False  # `--main`: the language can add a `main` routine that calls the program
     comment_forbidden = ""  # characters a comment of this language must not contain
     # the keys of the cell's [targets.<name>] table this target reads: key -> compiler.cell.Field
     # (the cell loader checks them like every other key; read them with `self.setting(key, default)`)
@@ -104,14 +122,20 @@ class Emitter:
     # ---------------------------------------------------------------- entry point
 
     @classmethod
-    def emit(cls, planned: PlannedProgram, *, simulate: bool = False) -> dict[str, bytes]:
-        return cls(planned, simulate=simulate).files()
+    def emit(cls, planned: PlannedProgram, *, simulate: bool = False, name: str | None = None,
+             main: bool = False) -> dict[str, bytes]:
+        return cls(planned, simulate=simulate, name=name, main=main).files()
 
-    def __init__(self, planned: PlannedProgram, *, simulate: bool = False) -> None:
+    def __init__(self, planned: PlannedProgram, *, simulate: bool = False, name: str | None = None,
+                 main: bool = False) -> None:
         if not isinstance(planned, PlannedProgram):
             raise EmitError("only a planned program can be emitted (run the planner first)")
         self.planned = planned
         self.simulate = simulate
+        self.main = main
+        if main and not self.writes_main:
+            raise OptionError(f"target {self.name} has no main routine to add (--main is for RAPID)",
+                              hint="leave out --main")
         self.robot = planned.robot
         self.cell = planned.cell
         self.motions = tuple(planned.motions)
@@ -120,7 +144,8 @@ class Emitter:
             # nothing can be lowered from motions that are not whole: a planner bug, said alone
             raise EmitError.collected(broken)
         self.names = text.Names(self.max_identifier, self.reserved_words, upper=self.upper_names)
-        self.program_name = self.make_program_name(planned.name)
+        self.program_name = self.make_program_name(planned.name, name)
+        self.names.reserve(self.program_name)
         self.points: list[Point] = []
         self._point_of: dict[int, Point] = {}
         self.name_points()
@@ -234,8 +259,27 @@ class Emitter:
 
     # ---------------------------------------------------------------- names
 
-    def make_program_name(self, wanted: str) -> str:
-        return self.names.take(wanted or "weld", prefix="prog")
+    def make_program_name(self, wanted: str, given: str | None = None) -> str:
+        """The program's name: `given` (`--name`, with the simulation suffix) when it keeps the
+        target's rules, else refused; without it one made from the drawing's name."""
+        rules = self.name_rules
+        if given is None:
+            return rules.derived(wanted, simulate=self.simulate)
+        if self.simulate:
+            given += rules.simulate_suffix.upper() if rules.upper else rules.simulate_suffix
+        problem = rules.problem(given)
+        if problem:
+            suffix = f" (with the simulation's {rules.simulate_suffix})" if self.simulate else ""
+            raise OptionError(f"--name: {problem}{suffix} on target {self.name}",
+                              hint=f"give a name of {rules.describe()}")
+        return given
+
+    @property
+    def program_id(self) -> str:
+        """8 hex digits naming the drawing and program this is (`PROGRAM_ID`): the same drawing
+        compiled again has the same id, another drawing (or the same one under another name) not."""
+        source = os.path.normpath(self.planned.source_file.replace("\\", "/")) if self.planned.source_file else ""
+        return hashlib.sha1(f"{self.planned.name}\0{source}\0{self.program_name}".encode("utf-8")).hexdigest()[:8]
 
     def point_name(self, index: int, motion: Motion, target: Target, joint: bool) -> str:
         """Name of the `index`-th (from 1) distinct joint or Cartesian point; languages override the scheme."""
@@ -341,6 +385,7 @@ class Emitter:
         lines = [
             f"{self.planned.name} from {source}, written by cad2robot for {robot_name} ({self.description})",
             f"work object: drawing origin; tool: {self.cell.tool.name}",
+            f"cad2robot id {self.program_id}",
         ]
         if self.simulate:
             lines.append("SIMULATION: the same motion with the arc never lit")

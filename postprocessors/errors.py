@@ -51,3 +51,10 @@ class ZoneError(EmitError):
     """
 
     exit_code = 2
+
+
+class OptionError(EmitError):
+    """An option this target cannot honour: a `--name` that breaks its name rules, `--main` where the
+    language has no main routine. Bad input (exit status 2)."""
+
+    exit_code = 2

@@ -131,6 +131,9 @@ class InformEmitter(Emitter):
     comment_forbidden = "'"  # a comment is ' to the end of the line: keep the text free of more
     max_identifier = NAME_LENGTH
     upper_names = True
+    # //NAME: 8 characters (REFERENCE.md section 7), capitals ([RDK]'s and the controller's jobs);
+    # 8 leave no room for _SIM: the simulation's job ends in _S
+    name_rules = text.NameRules(NAME_LENGTH, upper=True, simulate_suffix="_S", what="NX100 job name")
     settings_schema = {
         "pl_mm": Field("numbers", 0.001, 10000.0, size=8, increasing=True,
                        doc="distances of the position levels PL=1..8 in mm, as set on the controller"),
@@ -140,9 +143,6 @@ class InformEmitter(Emitter):
 
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
     STEPS = {**Emitter.STEPS, Junction: "step_junction"}
-
-    def make_program_name(self, wanted):
-        return self.names.take(wanted or "WELD", prefix="J")
 
     def point_name(self, index, motion, target, joint):
         return f"C{index - 1:05d}"  # positions are numbered from 0, in order of first use

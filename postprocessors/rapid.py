@@ -112,7 +112,15 @@ class RapidEmitter(Emitter):
     encoding = "latin-1"  # RAPID text is ISO-8859-1
     max_identifier = 32
     reserved_words = RESERVED
+    # the program is PROC <name> in MODULE MOD_<name> (the module and its routine never share a
+    # name, as RoboDK's ABB posts write them), so a name keeps 4 characters for MOD_
+    name_rules = text.NameRules(32 - len("MOD_"), reserved=RESERVED, what="RAPID program name")
+    writes_main = True
     s4c = False
+
+    @property
+    def module_name(self) -> str:
+        return "MOD_" + self.program_name
 
     LOWERINGS = Emitter.LOWERINGS + (carry_the_arc,)
     STEPS = {**Emitter.STEPS, ArcMove: "step_arc_move"}
@@ -132,6 +140,7 @@ class RapidEmitter(Emitter):
         return self.names.take("jHome" if joint else f"p{index}", prefix="p")
 
     def prepare(self):
+        self.names.reserve(self.module_name)
         self.tool_name = self.names.take(self.cell.tool.name or "tool", prefix="t")
         self.wobj_name = self.names.take(self.cell.wobj_name or "wobj_part", prefix="w")
         self.speeds: dict[str, str] = {}  # printed mm/s -> name
@@ -368,10 +377,11 @@ class RapidEmitter(Emitter):
         lines = []
         if self.s4c:
             lines += ["%%%", "  VERSION:1", "  LANGUAGE:ENGLISH", "%%%", ""]
-        lines.append(f"MODULE {self.program_name}")
+        lines.append(f"MODULE {self.module_name}")
         lines += [self.decl_comment(c) for c in self.header_comments()]
         lines += self.declarations()
-        lines += ["", f"{INDENT}PROC main()"]
+        # the program is a procedure of its own name: a task already has its main (REFERENCE.md section 8)
+        lines += ["", f"{INDENT}PROC {self.program_name}()"]
         # the operator sees what runs: the drawing's name as a string (quotes and backslashes doubled)
         title = ("SIMULATION, arc off: " if self.simulate else "cad2robot: ") + self.planned.name
         lines.append(f"{INDENT * 2}TPWrite {text.rapid_string(title)};")
@@ -387,7 +397,9 @@ class RapidEmitter(Emitter):
             lines += [f"{INDENT}ERROR", self.comment("the arc goes out before the error stops the program"),
                       f"{INDENT * 2}weld_off;", f"{INDENT * 2}RAISE;"]
         lines.append(f"{INDENT}ENDPROC")
-        if self.flavour == "io" and not self.simulate and self.burns_the_arc():
+        if self.main:
+            lines += ["", f"{INDENT}PROC main()", f"{INDENT * 2}{self.program_name};", f"{INDENT}ENDPROC"]
+        if io_arc:
             lines += [""] + self.weld_procedures()
         lines.append("ENDMODULE")
         return lines
@@ -401,4 +413,5 @@ class RapidS4CEmitter(RapidEmitter):
     description = "ABB S4C+ RAPID"
     file_suffix = ".prg"
     max_identifier = 16
+    name_rules = text.NameRules(16 - len("MOD_"), reserved=RESERVED, what="S4C+ RAPID program name")
     s4c = True

@@ -5,9 +5,11 @@ Everything that reaches program text from outside (layer names, file names, labe
 
 from __future__ import annotations
 
+import hashlib
 import math
 import re
 import unicodedata
+from dataclasses import dataclass
 
 from .errors import EmitError
 
@@ -74,6 +76,63 @@ class Names:
 
     def reserve(self, name: str) -> None:
         self._taken.add(name.upper())
+
+
+_BASE36 = "0123456789abcdefghijklmnopqrstuvwxyz"
+
+
+def short_tag(text: str, length: int = 3) -> str:
+    """`length` base-36 characters of the SHA-1 of `text`: what tells two cut-down names apart."""
+    number = int.from_bytes(hashlib.sha1(text.encode("utf-8")).digest()[:8], "big")
+    out = []
+    for _ in range(length):
+        number, digit = divmod(number, 36)
+        out.append(_BASE36[digit])
+    return "".join(out)
+
+
+@dataclass(frozen=True)
+class NameRules:
+    """What a program name may be on a target, declared by its emitter (`Emitter.name_rules`).
+
+    A letter, then letters, digits and `_`; at most `max_length` characters; all capitals when
+    `upper`; none of `reserved` (compared without case). `simulate_suffix` ends the name of the
+    program written with `--simulate`, so it never takes the real program's name and file.
+    """
+
+    max_length: int
+    upper: bool = False
+    reserved: frozenset[str] = frozenset()
+    simulate_suffix: str = "_SIM"
+    what: str = "program name"
+
+    def describe(self) -> str:
+        letters = "A-Z" if self.upper else "A-Z, a-z"
+        return f"1-{self.max_length} characters {letters}, 0-9, _, a letter first"
+
+    def problem(self, name: str) -> str | None:
+        """Why `name` cannot be a program name here, or None."""
+        pattern = r"[A-Z][A-Z0-9_]*" if self.upper else r"[A-Za-z][A-Za-z0-9_]*"
+        if not re.fullmatch(pattern, name) or len(name) > self.max_length:
+            return f"{name!r} is not a {self.what}: {self.describe()}"
+        if name.upper() in {word.upper() for word in self.reserved}:
+            return f"{name!r} is a reserved word here"
+        return None
+
+    def derived(self, wanted: str, *, simulate: bool = False, prefix: str = "P") -> str:
+        """A name from free text (a drawing's name): sanitised, cut to the length, and when it had
+        to be cut, ended with a 3-character tag of the whole text, so that two names that only
+        differ after the cut (`frame_rev1`, `frame_rev2` on an 8-character target) stay apart."""
+        suffix = self.simulate_suffix if simulate else ""
+        suffix = suffix.upper() if self.upper else suffix
+        base = identifier(wanted or "weld", 10 ** 6, prefix=prefix, upper=self.upper)
+        if base.upper() in {word.upper() for word in self.reserved}:
+            base = prefix + "_" + base
+        if len(base) + len(suffix) <= self.max_length:
+            return base + suffix
+        tag = short_tag(wanted)
+        tag = tag.upper() if self.upper else tag
+        return base[: self.max_length - len(suffix) - len(tag)] + tag + suffix
 
 
 # ---------------------------------------------------------------- comments and strings

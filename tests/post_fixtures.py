@@ -108,3 +108,11 @@ def make_program(robot_name: str = "irb1400", *, layers: dict[str, str] | None =
                             qdd=np.zeros((n, 6)), motion=np.zeros(n, dtype=int))
     return PlannedProgram(name=name, source_file=source_file, robot=robot, cell=cell, motions=motions,
                           trajectory=trajectory, report=PlanReport(robot=robot.name))
+
+
+def file_name(target: str, wanted: str = "book_weld", simulate: bool = False) -> str:
+    """The file a target writes for a program named `wanted` (names themselves: tests/test_post_names.py)."""
+    from postprocessors import registry
+
+    emitter = registry.get_target(target)
+    return emitter.name_rules.derived(wanted, simulate=simulate) + emitter.file_suffix

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 import cad2robot
+import post_fixtures as fx
 from support import REPO
 
 README = REPO / "README.md"
@@ -32,9 +33,11 @@ def test_the_readme_example_runs_as_written(tmp_path):
                           timeout=300, env={**os.environ, "PYTHONPATH": str(REPO)})
     assert proc.returncode == 0, proc.stderr
     cycle, files = proc.stdout.splitlines()[0].split(" ", 1)
-    assert float(cycle) > 0 and files == "['book_linear_weld.prg']"
-    assert proc.stdout.splitlines()[1] == "['out/book_linear_weld.prg']"
-    assert (tmp_path / "out" / "book_linear_weld.prg").read_bytes().startswith(b"%%%")
+    prg = fx.file_name("rapid-s4c", "book_linear_weld")  # 12 characters on the S4C+: book_linej5s.prg
+    assert prg == "book_linej5s.prg"
+    assert float(cycle) > 0 and files == f"[{prg!r}]"
+    assert proc.stdout.splitlines()[1] == f"['out/{prg}']"
+    assert (tmp_path / "out" / prg).read_bytes().startswith(b"%%%")
 
 
 def test_compile_writes_what_emit_gives_and_the_cli_writes(tmp_path):
@@ -43,17 +46,18 @@ def test_compile_writes_what_emit_gives_and_the_cli_writes(tmp_path):
     files = cad2robot.emit(planned)
     result = cad2robot.compile(sample, robot="irb1400", out_dir=tmp_path / "api")
     assert [p.name for p in result.written] == list(files)
-    assert result.written[0].read_bytes() == files["book_linear_weld.prg"]
+    prg = fx.file_name("rapid-s4c", "book_linear_weld")
+    assert result.written[0].read_bytes() == files[prg]
     from cad2robot.cli import main
 
     assert main(["compile", str(sample), "--robot", "irb1400", "-o", str(tmp_path / "cli")]) == 0
-    assert (tmp_path / "cli" / "book_linear_weld.prg").read_bytes() == files["book_linear_weld.prg"]
+    assert (tmp_path / "cli" / prg).read_bytes() == files[prg]
 
 
 def test_emit_defaults_to_the_robot_language_and_names_other_targets():
     sample = REPO / "samples" / "book_linear_weld.dxf"
     planned = cad2robot.plan(cad2robot.load(sample), cad2robot.load_cell("hp6"))
-    assert list(cad2robot.emit(planned)) == ["BOOK_LIN.JBI"]
+    assert list(cad2robot.emit(planned)) == [fx.file_name("inform", "book_linear_weld")]
     from compiler.errors import CellError
 
     with pytest.raises(CellError, match="--force-target"):

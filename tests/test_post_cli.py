@@ -41,7 +41,7 @@ def run(*args) -> int:
 
 def test_target_defaults_to_the_robot_language(fake_plan, tmp_path, capsys):
     # the IRB 1400 runs on an S4C+: RAPID in its `.prg` form with the %%% header
-    for robot, name in [("irb1500", "BOOK_WELD.arl"), ("hp6", "BOOK_WEL.JBI"), ("irb140", "book_weld.mod"),
+    for robot, name in [("irb1500", "BOOK_WELD.arl"), ("hp6", fx.file_name("inform")), ("irb140", "book_weld.mod"),
                         ("irb1400", "book_weld.prg")]:
         out = tmp_path / robot
         assert run("--robot", robot, "-o", str(out)) == 0
@@ -55,7 +55,7 @@ def test_a_target_for_another_controller_needs_force(fake_plan, tmp_path, capsys
     assert "writes inform" in err and "--force-target" in err and "Traceback" not in err
     assert list(tmp_path.iterdir()) == []
     assert run("--robot", "irb1400", "--target", "inform", "--force-target", "-o", str(tmp_path)) == 0
-    assert [p.name for p in tmp_path.iterdir()] == ["BOOK_WEL.JBI"]
+    assert [p.name for p in tmp_path.iterdir()] == [fx.file_name("inform")]
     assert run("--robot", "irb1400", "--target", "rapid", "-o", str(tmp_path / "irc5")) == 0  # same language
     assert [p.name for p in (tmp_path / "irc5").iterdir()] == ["book_weld.mod"]
 
@@ -126,13 +126,14 @@ def test_nothing_is_left_when_a_late_output_fails(fake_plan, tmp_path, monkeypat
 def test_report_and_trajectory_beside_the_program(fake_plan, tmp_path):
     assert run("--robot", "hp6", "-o", str(tmp_path), "--report", str(tmp_path / "r.json"),
                "--trajectory", str(tmp_path / "t.csv"), "--simulate") == 0
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["BOOK_WEL.JBI", "r.json", "t.csv"]
+    job = fx.file_name("inform", simulate=True)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [job, "r.json", "t.csv"]
     assert json.loads((tmp_path / "r.json").read_text()) == fake_plan["planned"].report.to_dict()
     lines = (tmp_path / "t.csv").read_text().splitlines()
     assert lines[0] == "t_s,segment,kind,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg"
     assert len(lines) == 1 + len(fake_plan["planned"].trajectory.t)
-    assert b"ARCON" not in (tmp_path / "BOOK_WEL.JBI").read_bytes()
-    mode = (tmp_path / "BOOK_WEL.JBI").stat().st_mode & 0o777
+    assert b"ARCON" not in (tmp_path / job).read_bytes()
+    mode = (tmp_path / job).stat().st_mode & 0o777
     assert mode & 0o044  # readable by others as the umask allows, not mkstemp's private 0600
 
 
@@ -197,8 +198,9 @@ def test_compile_with_the_real_planner_writes_the_golden_program(tmp_path, monke
     monkeypatch.setenv("SOURCE_DATE_EPOCH", ug.EPOCH)
     monkeypatch.chdir(ug.REPO)
     assert cli.main(["compile", "samples/book_linear_weld.dxf", "--robot", "hp6", "-o", str(tmp_path)]) == 0
-    golden = ug.GOLDEN / "book_linear_weld" / "hp6-inform" / "BOOK_LIN.JBI"
-    assert (tmp_path / "BOOK_LIN.JBI").read_bytes() == golden.read_bytes()
+    (golden,) = (ug.GOLDEN / "book_linear_weld" / "hp6-inform").iterdir()
+    assert [p.name for p in tmp_path.iterdir()] == [golden.name]
+    assert (tmp_path / golden.name).read_bytes() == golden.read_bytes()
 
 
 def test_a_real_plan_that_fails_leaves_the_directory_empty(tmp_path, capsys):

@@ -185,18 +185,22 @@ def test_rapid_s4c_header_and_short_identifiers():
     data = emit(planned, "rapid-s4c")
     text = data.decode("latin-1")
     assert text.startswith("%%%\n  VERSION:1\n  LANGUAGE:ENGLISH\n%%%\n")
-    name = text.split("MODULE ", 1)[1].split("\n", 1)[0]
-    assert name == "a_really_long_pr" and len(name) == 16
+    module = text.split("MODULE ", 1)[1].split("\n", 1)[0]
+    # MOD_ + 9 characters of the name + a 3-character tag of the whole name: 16 characters
+    assert re.fullmatch(r"MOD_a_really_[0-9a-z]{3}", module) and len(module) == 16
+    program = module[len("MOD_"):]
+    assert f"  PROC {program}()\n" in text
     files = registry.get_target("rapid-s4c").emit(planned)
-    assert list(files) == ["a_really_long_pr.prg"]
+    assert list(files) == [f"{program}.prg"]
     long_ids = registry.get_target("rapid").emit(planned)
-    assert list(long_ids) == ["a_really_long_program_name_from.mod"]  # 32 characters, `_` not left at the end
+    (irc5,) = long_ids
+    assert re.fullmatch(r"a_really_long_program_nam[0-9a-z]{3}\.mod", irc5)  # 28 + MOD_: 32 characters
 
 
 def test_rapid_arcware_carries_the_arc_in_the_motion():
     planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
     text = emit(planned, "rapid").decode("latin-1")
-    body = [line.strip().split()[0] for line in text.split("PROC main()")[1].splitlines()
+    body = [line.strip().split()[0] for line in text.split("PROC book_weld()")[1].splitlines()
             if line.strip() and not line.strip().startswith("!")]
     assert body[:10] == ["TPWrite", "ConfJ", "ConfL", "MoveAbsJ", "MoveJ", "ArcLStart", "ArcL", "ArcCEnd", "MoveL", "MoveAbsJ"]
     # RobotWare 6 Arc layouts: welddata [weld_speed, org_weld_speed, main_arc, org_arc], arcdata
@@ -240,7 +244,7 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
     text = data.decode("ascii")
     assert "\r\n" in text and "\n" not in text.replace("\r\n", "")
     lines = text.split("\r\n")
-    assert lines[:8] == ["/JOB", "//NAME BOOK_WEL", "//POS", "///NPOS 7,0,0,0,0,0", "///USER 1", "///TOOL 1",
+    assert lines[:8] == ["/JOB", "//NAME " + fx.file_name("inform")[:-4], "//POS", "///NPOS 7,0,0,0,0,0", "///USER 1", "///TOOL 1",
                          "///POSTYPE USER", "///RECTAN"]
     assert "///DATE 1970/01/01 00:00" in lines
     # Cartesian C positions in user frame 1: a relative job framed in that user frame
@@ -589,8 +593,9 @@ def test_lowerings_are_pure_and_a_language_can_add_its_own(programs, monkeypatch
         LOWERINGS = InformEmitter.LOWERINGS + (without_provenance,)
 
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
-    full = InformEmitter.emit(planned)["BOOK_WEL.JBI"].decode("ascii").split("\r\n")
-    terse = Terse.emit(planned)["BOOK_WEL.JBI"].decode("ascii").split("\r\n")
+    (job,) = InformEmitter.emit(planned)
+    full = InformEmitter.emit(planned)[job].decode("ascii").split("\r\n")
+    terse = Terse.emit(planned)[job].decode("ascii").split("\r\n")
     comments = [line for step in emitter.steps if isinstance(step, Provenance) for line in emitter.step_provenance(step)]
     assert len(terse) == len(full) - len(comments) and len(comments) >= len(planned.motions)
     kept = []

@@ -80,21 +80,22 @@ def test_only_the_levels_change_through_the_whole_chain(tmp_path):
     default = cad2robot.emit(cad2robot.plan(program, cad2robot.load_cell("hp6")), target="inform")
     cell = cad2robot.load_cell("hp6", cell_file(tmp_path, f"[targets.inform]\npl_mm = {PL_MM}\n"))
     custom = cad2robot.emit(cad2robot.plan(program, cell), target="inform")
-    assert list(default) == list(custom) == ["BOOK_LIN.JBI"]
-    old, new = (files["BOOK_LIN.JBI"].split(b"\r\n") for files in (default, custom))
+    (job_file,) = default
+    assert list(custom) == [job_file] == [fx.file_name("inform", "book_linear_weld")]
+    old, new = (files[job_file].split(b"\r\n") for files in (default, custom))
     changed = [(a, b) for a, b in zip(old, new) if a != b]
     # the escape's 50 mm zone: PL3 (50 mm) by default, PL4 (40 mm) with the cell's table
     assert len(old) == len(new) and len(changed) == 1
     (a, b), = changed
     assert a.startswith(b"MOVL ") and a.endswith(b" PL=3") and b == a[:-1] + b"4"
-    assert jbi_check.check(custom["BOOK_LIN.JBI"]) == []
+    assert jbi_check.check(custom[job_file]) == []
 
 
 def test_the_cli_reads_pl_mm_from_the_cell_file(tmp_path, capsys):
     path = cell_file(tmp_path, f"[targets.inform]\npl_mm = {PL_MM}\n")
     out = tmp_path / "out"
     assert cli.main(["compile", str(SAMPLE), "--robot", "hp6", "--cell", str(path), "-o", str(out)]) == 0
-    assert re.search(rb"^MOVL C\d{5} V=[\d.]+ PL=4\r$", (out / "BOOK_LIN.JBI").read_bytes(), re.M)
+    assert re.search(rb"^MOVL C\d{5} V=[\d.]+ PL=4\r$", (out / fx.file_name("inform", "book_linear_weld")).read_bytes(), re.M)
 
 
 def test_pl_mm_can_be_given_from_python():

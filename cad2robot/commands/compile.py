@@ -18,6 +18,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("-o", "--output-dir", metavar="DIR", default=".", help="directory for the programs (default .)")
     parser.add_argument("--simulate", action="store_true",
                         help="the same motion with the arc never lit (no arc instructions)")
+    parser.add_argument("--name", metavar="NAME",
+                        help="program name: module, routine and file (default: from the drawing, cut to the "
+                             "target's rules and kept apart by a short tag)")
+    parser.add_argument("--main", action="store_true",
+                        help="RAPID: also write a PROC main that calls the program (for a task without one)")
     parser.add_argument("--report", metavar="R.json", help="also write the plan report (as `check --report`)")
     parser.add_argument("--trajectory", metavar="T.csv", help="also write the sampled joint trajectory")
     parser.add_argument("--preview", metavar="OUT.html", help="also write the browser preview page")
@@ -31,7 +36,7 @@ def run(args) -> int:
         result = compile(args.file, robot=args.robot, target=args.target, out_dir=args.output_dir,
                          cell=cell_from_args(args), simulate=args.simulate, force_target=args.force_target,
                          report=args.report, trajectory=args.trajectory, preview=args.preview, progress=progress,
-                         reader_options=reader_options(args))
+                         reader_options=reader_options(args), name=args.name, main=args.main)
     finally:
         progress.close()
     report = result.planned.report

@@ -1,6 +1,7 @@
-MODULE spline_seam
+MODULE MOD_spline_seam
   ! spline_seam from spline_seam.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 962c30e7
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -64,7 +65,7 @@ MODULE spline_seam
   CONST speeddata sp120:=[120,500,5000,1000];
   CONST speeddata sp7:=[7,500,5000,1000];
 
-  PROC main()
+  PROC spline_seam()
     TPWrite "cad2robot: spline_seam";
     ConfJ \On;
     ConfL \On;

@@ -1,11 +1,8 @@
-%%%
-  VERSION:1
-  LANGUAGE:ENGLISH
-%%%
-
-MODULE tilted_arc_seam
-  ! tilted_arc_seam from tilted_arc_seam.dxf, written by cad2robot for irb1400 (ABB S4C+ RAPID)
+MODULE MOD_tilted_arc_seam_SIM
+  ! tilted_arc_seam from tilted_arc_seam.dxf, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id e31f648c
+  ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -22,47 +19,25 @@ MODULE tilted_arc_seam
   CONST speeddata sp80:=[80,500,5000,1000];
   CONST speeddata sp6:=[6,500,5000,1000];
 
-  PROC main()
-    TPWrite "cad2robot: tilted_arc_seam";
+  PROC tilted_arc_seam_SIM()
+    TPWrite "SIMULATION, arc off: tilted_arc_seam";
     ConfJ \On;
     ConfL \On;
-    ! arc output off before the first motion
-    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 1 segment 1 DXF line 553 layer 'WELD 1 0 0 80 0' LINE
     MoveL p2, sp80, fine, tWeldGun\WObj:=wobjTable;
-    ! arc on: 160 A, 20.5 V
-    weld_on 160, 20.5, 0;
+    ! simulation: arc stays off here (160 A, 20.5 V)
     ! weld path 1 segment 2 DXF line 577 layer 'WELD 0 160 20.5 6 0' ARC
     MoveC p3, p4, sp6, fine, tWeldGun\WObj:=wobjTable;
     ! weld path 1 segment 3 DXF line 609 layer 'WELD 0 160 20.5 6 0' ARC
     MoveC p5, p6, sp6, fine, tWeldGun\WObj:=wobjTable;
-    ! arc off
-    weld_off;
+    ! simulation: end of weld, arc was never lit
     ! escape path 1 segment 4 DXF line 641 layer 'WELD 1 0 0 80 20' LINE
     MoveL p7, sp80, z20, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
-  ERROR
-    ! the arc goes out before the error stops the program
-    weld_off;
-    RAISE;
-  ENDPROC
-
-  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
-    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
-    SetAO aoCurrent, current_a;
-    SetAO aoVoltage, voltage_v;
-    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
-    SetDO doArcOn, 1;
-    ! stop with an error when the arc is not established within 2 s
-    WaitDI diArcEst, 1\MaxTime:=2;
-  ENDPROC
-
-  PROC weld_off()
-    SetDO doArcOn, 0;
   ENDPROC
 ENDMODULE

@@ -1,6 +1,7 @@
-MODULE tilted_arc_seam
+MODULE MOD_tilted_arc_seam_SIM
   ! tilted_arc_seam from tilted_arc_seam.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id e31f648c
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
@@ -18,7 +19,7 @@ MODULE tilted_arc_seam
   CONST speeddata sp80:=[80,500,5000,1000];
   CONST speeddata sp6:=[6,500,5000,1000];
 
-  PROC main()
+  PROC tilted_arc_seam_SIM()
     TPWrite "SIMULATION, arc off: tilted_arc_seam";
     ConfJ \On;
     ConfL \On;

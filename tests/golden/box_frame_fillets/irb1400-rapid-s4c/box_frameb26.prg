@@ -1,7 +1,12 @@
-MODULE box_frame_fillets
-  ! box_frame_fillets from box_frame_fillets.dxf, written by cad2robot for irb1400 (ABB IRC5 RAPID)
+%%%
+  VERSION:1
+  LANGUAGE:ENGLISH
+%%%
+
+MODULE MOD_box_frameb26
+  ! box_frame_fillets from box_frame_fillets.dxf, written by cad2robot for irb1400 (ABB S4C+ RAPID)
   ! work object: drawing origin; tool: tWeldGun
-  ! SIMULATION: the same motion with the arc never lit
+  ! cad2robot id 833e4aa5
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -92,10 +97,12 @@ MODULE box_frame_fillets
   CONST speeddata sp200:=[200,500,5000,1000];
   CONST speeddata sp8:=[8,500,5000,1000];
 
-  PROC main()
-    TPWrite "SIMULATION, arc off: box_frame_fillets";
+  PROC box_frameb26()
+    TPWrite "cad2robot: box_frame_fillets";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -120,10 +127,12 @@ MODULE box_frame_fillets
     MoveJ p10, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 1 segment 1 DXF line 1365 layer 'WELD 1 0 0 200 0' LINE
     MoveL p11, sp200, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: arc stays off here (180 A, 22.5 V)
+    ! arc on: 180 A, 22.5 V
+    weld_on 180, 22.5, 0;
     ! weld path 1 segment 2 DXF line 1389 layer 'WELD 0 180 22.5 8 0' LINE
     MoveL p12, sp8, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: end of weld, arc was never lit
+    ! arc off
+    weld_off;
     ! escape path 1 segment 3 DXF line 1413 layer 'WELD 1 0 0 200 10' LINE
     MoveL p13, sp200, z10, tWeldGun\WObj:=wobjTable;
     ! transit path 2 made by the planner
@@ -160,10 +169,12 @@ MODULE box_frame_fillets
     MoveJ p29, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 2 segment 1 DXF line 1437 layer 'WELD 1 0 0 200 0' LINE
     MoveL p30, sp200, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: arc stays off here (180 A, 22.5 V)
+    ! arc on: 180 A, 22.5 V
+    weld_on 180, 22.5, 0;
     ! weld path 2 segment 2 DXF line 1461 layer 'WELD 0 180 22.5 8 0' LINE
     MoveL p31, sp8, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: end of weld, arc was never lit
+    ! arc off
+    weld_off;
     ! escape path 2 segment 3 DXF line 1485 layer 'WELD 1 0 0 200 10' LINE
     MoveL p32, sp200, z10, tWeldGun\WObj:=wobjTable;
     ! transit path 3 made by the planner
@@ -206,10 +217,12 @@ MODULE box_frame_fillets
     MoveJ p51, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 3 segment 1 DXF line 1557 layer 'WELD 1 0 0 200 0' LINE
     MoveL p52, sp200, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: arc stays off here (200 A, 24 V, wire 9.5 m/min)
+    ! arc on: 200 A, 24 V, wire 9.5 m/min
+    weld_on 200, 24, 9.5;
     ! weld path 3 segment 2 DXF line 1533 layer 'WELD 0 200 24 9.5 8 0' LINE
     MoveL p53, sp8, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: end of weld, arc was never lit
+    ! arc off
+    weld_off;
     ! escape path 3 segment 3 DXF line 1509 layer 'WELD 1 0 0 200 10' LINE
     MoveL p54, sp200, z10, tWeldGun\WObj:=wobjTable;
     ! transit path 4 made by the planner
@@ -246,14 +259,16 @@ MODULE box_frame_fillets
     MoveJ p70, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 4 segment 1 DXF line 1581 layer 'WELD 1 0 0 200 0' LINE
     MoveL p71, sp200, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: arc stays off here (200 A, 24 V, wire 9.5 m/min)
+    ! arc on: 200 A, 24 V, wire 9.5 m/min
+    weld_on 200, 24, 9.5;
     ! weld path 4 segment 2 DXF line 1605 layer 'WELD 0 200 24 9.5 8 0' LINE
     MoveL p72, sp8, fine, tWeldGun\WObj:=wobjTable;
     ! weld path 4 segment 3 DXF line 1629 layer 'WELD 0 200 24 9.5 8 0' LINE
     MoveL p73, sp8, z1, tWeldGun\WObj:=wobjTable;
     ! weld path 4 segment 3 DXF line 1629 layer 'WELD 0 200 24 9.5 8 0' LINE
     MoveL p74, sp8, fine, tWeldGun\WObj:=wobjTable;
-    ! simulation: end of weld, arc was never lit
+    ! arc off
+    weld_off;
     ! escape path 4 segment 4 DXF line 1653 layer 'WELD 1 0 0 200 10' LINE
     MoveL p75, sp200, z10, tWeldGun\WObj:=wobjTable;
     ! transit made by the planner
@@ -270,5 +285,23 @@ MODULE box_frame_fillets
     MoveJ p81, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
+  ENDPROC
+
+  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
+    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
+    SetAO aoCurrent, current_a;
+    SetAO aoVoltage, voltage_v;
+    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
+    SetDO doArcOn, 1;
+    ! stop with an error when the arc is not established within 2 s
+    WaitDI diArcEst, 1\MaxTime:=2;
+  ENDPROC
+
+  PROC weld_off()
+    SetDO doArcOn, 0;
   ENDPROC
 ENDMODULE

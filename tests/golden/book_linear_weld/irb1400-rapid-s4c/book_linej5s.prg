@@ -3,9 +3,10 @@
   LANGUAGE:ENGLISH
 %%%
 
-MODULE book_linear_weld
+MODULE MOD_book_linej5s
   ! book_linear_weld from book_linear_weld.dxf, written by cad2robot for irb1400 (ABB S4C+ RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id d5cf2f4e
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -19,7 +20,7 @@ MODULE book_linear_weld
   CONST speeddata sp100:=[100,500,5000,1000];
   CONST speeddata sp10:=[10,500,5000,1000];
 
-  PROC main()
+  PROC book_linej5s()
     TPWrite "cad2robot: book_linear_weld";
     ConfJ \On;
     ConfL \On;

@@ -1,21 +1,22 @@
-MODULE book_linear_weld
-  ! book_linear_weld from book_linear_weld.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
+MODULE MOD_book_linear_weld_SIM
+  ! book_linear_weld from book_linear_weld.dxf, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 511699bc
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
-  PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
-  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[350.000,25.000,125.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[750.000,-350.000,200.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
   CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p1:=[[50.000,100.000,60.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p2:=[[50.000,100.000,10.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p3:=[[250.000,100.000,10.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p4:=[[250.000,100.000,60.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p1:=[[50.000,100.000,60.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p2:=[[50.000,100.000,10.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p3:=[[250.000,100.000,10.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p4:=[[250.000,100.000,60.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
   CONST speeddata sp1000:=[1000,500,5000,1000];
   CONST speeddata sp100:=[100,500,5000,1000];
   CONST speeddata sp10:=[10,500,5000,1000];
 
-  PROC main()
+  PROC book_linear_weld_SIM()
     TPWrite "SIMULATION, arc off: book_linear_weld";
     ConfJ \On;
     ConfL \On;

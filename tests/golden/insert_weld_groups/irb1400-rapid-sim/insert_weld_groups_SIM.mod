@@ -1,11 +1,8 @@
-%%%
-  VERSION:1
-  LANGUAGE:ENGLISH
-%%%
-
-MODULE insert_weld_grou
-  ! insert_weld_groups from insert_weld_groups.dxf, written by cad2robot for irb1400 (ABB S4C+ RAPID)
+MODULE MOD_insert_weld_groups_SIM
+  ! insert_weld_groups from insert_weld_groups.dxf, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 7ed8ada7
+  ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -60,24 +57,20 @@ MODULE insert_weld_grou
   CONST speeddata sp150:=[150,500,5000,1000];
   CONST speeddata sp9:=[9,500,5000,1000];
 
-  PROC main()
-    TPWrite "cad2robot: insert_weld_groups";
+  PROC insert_weld_groups_SIM()
+    TPWrite "SIMULATION, arc off: insert_weld_groups";
     ConfJ \On;
     ConfL \On;
-    ! arc output off before the first motion
-    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 1 segment 1 DXF line 695 layer 'WELD 1 0 0 150 0' LINE
     MoveL p2, sp150, fine, tWeldGun\WObj:=wobjTable;
-    ! arc on: 170 A, 21 V
-    weld_on 170, 21, 0;
+    ! simulation: arc stays off here (170 A, 21 V)
     ! weld path 1 segment 2 DXF line 719 layer 'WELD 0 170 21 9 0' LINE
     MoveL p3, sp9, fine, tWeldGun\WObj:=wobjTable;
-    ! arc off
-    weld_off;
+    ! simulation: end of weld, arc was never lit
     ! escape path 1 segment 3 DXF line 743 layer 'WELD 1 0 0 150 5' LINE
     MoveL p4, sp150, z5, tWeldGun\WObj:=wobjTable;
     ! transit path 2 made by the planner
@@ -102,12 +95,10 @@ MODULE insert_weld_grou
     MoveJ p14, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 2 segment 1 DXF line 695 layer 'WELD 1 0 0 150 0' LINE
     MoveL p15, sp150, fine, tWeldGun\WObj:=wobjTable;
-    ! arc on: 170 A, 21 V
-    weld_on 170, 21, 0;
+    ! simulation: arc stays off here (170 A, 21 V)
     ! weld path 2 segment 2 DXF line 719 layer 'WELD 0 170 21 9 0' LINE
     MoveL p16, sp9, fine, tWeldGun\WObj:=wobjTable;
-    ! arc off
-    weld_off;
+    ! simulation: end of weld, arc was never lit
     ! escape path 2 segment 3 DXF line 743 layer 'WELD 1 0 0 150 5' LINE
     MoveL p17, sp150, z5, tWeldGun\WObj:=wobjTable;
     ! transit path 3 made by the planner
@@ -134,12 +125,10 @@ MODULE insert_weld_grou
     MoveJ p28, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 3 segment 1 DXF line 695 layer 'WELD 1 0 0 150 0' LINE
     MoveL p29, sp150, fine, tWeldGun\WObj:=wobjTable;
-    ! arc on: 170 A, 21 V
-    weld_on 170, 21, 0;
+    ! simulation: arc stays off here (170 A, 21 V)
     ! weld path 3 segment 2 DXF line 719 layer 'WELD 0 170 21 9 0' LINE
     MoveL p30, sp9, fine, tWeldGun\WObj:=wobjTable;
-    ! arc off
-    weld_off;
+    ! simulation: end of weld, arc was never lit
     ! escape path 3 segment 3 DXF line 743 layer 'WELD 1 0 0 150 5' LINE
     MoveL p31, sp150, z5, tWeldGun\WObj:=wobjTable;
     ! transit path 4 made by the planner
@@ -166,33 +155,13 @@ MODULE insert_weld_grou
     MoveJ p42, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 4 segment 1 DXF line 695 layer 'WELD 1 0 0 150 0' LINE
     MoveL p43, sp150, fine, tWeldGun\WObj:=wobjTable;
-    ! arc on: 170 A, 21 V
-    weld_on 170, 21, 0;
+    ! simulation: arc stays off here (170 A, 21 V)
     ! weld path 4 segment 2 DXF line 719 layer 'WELD 0 170 21 9 0' LINE
     MoveL p44, sp9, fine, tWeldGun\WObj:=wobjTable;
-    ! arc off
-    weld_off;
+    ! simulation: end of weld, arc was never lit
     ! escape path 4 segment 3 DXF line 743 layer 'WELD 1 0 0 150 5' LINE
     MoveL p45, sp150, z5, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
-  ERROR
-    ! the arc goes out before the error stops the program
-    weld_off;
-    RAISE;
-  ENDPROC
-
-  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
-    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
-    SetAO aoCurrent, current_a;
-    SetAO aoVoltage, voltage_v;
-    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
-    SetDO doArcOn, 1;
-    ! stop with an error when the arc is not established within 2 s
-    WaitDI diArcEst, 1\MaxTime:=2;
-  ENDPROC
-
-  PROC weld_off()
-    SetDO doArcOn, 0;
   ENDPROC
 ENDMODULE

@@ -1,6 +1,7 @@
-MODULE insert_weld_groups
+MODULE MOD_insert_weld_groups_SIM
   ! insert_weld_groups from insert_weld_groups.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 7ed8ada7
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
@@ -53,7 +54,7 @@ MODULE insert_weld_groups
   CONST speeddata sp135_9:=[135.9,500,5000,1000];
   CONST speeddata sp71_8:=[71.8,500,5000,1000];
 
-  PROC main()
+  PROC insert_weld_groups_SIM()
     TPWrite "SIMULATION, arc off: insert_weld_groups";
     ConfJ \On;
     ConfL \On;
