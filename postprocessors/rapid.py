@@ -59,6 +59,47 @@ class ArcMove(MotionStep):
     weld: WeldValues
 
 
+@dataclass(frozen=True)
+class SpeedOverride(Step):
+    """`VelSet percent`: the share of the programmed speed the following moves run at."""
+
+    percent: float
+
+
+# VelSet's Max argument: the TCP speed it caps at, written as the 5000 mm/s of the predefined
+# speeddata v5000 so that it caps nothing this program asks for (RAPID Instructions, "VelSet")
+VELSET_MAX_MM_S = 5000
+
+
+def override_joint_speed(emitter: RapidEmitter, steps: list[Step]) -> list[Step]:
+    """`VelSet` to the joint-speed share around every joint move that the plan timed below 100 %.
+
+    The planner times joint moves at `joint_move_speed_ratio` of the joint speed limits; a MoveJ
+    with its speeddata alone runs as fast as the controller likes (up to the limits). The override
+    scales the speed of every axis of the move by the share, whatever the controller would have
+    done at 100 %, so no axis exceeds the planned share of its limit. Back to 100 % before the next
+    move that is not a joint move (the welds run at their own speed) and at the end.
+    """
+    out: list[Step] = []
+    current = 100.0
+    for step in steps:
+        if isinstance(step, MotionStep):
+            joint = isinstance(step, Move) and step.motion.kind in (MotionKind.JOINT, MotionKind.ABS_JOINT)
+            wanted = 100.0
+            if joint:
+                fraction = step.motion.joint_speed_fraction
+                if fraction is None:
+                    fraction = emitter.cell.settings.joint_move_speed_ratio
+                wanted = min(100.0, 100.0 * float(fraction))
+            if abs(wanted - current) > 1e-9:
+                out.append(SpeedOverride(wanted))
+                current = wanted
+        out.append(step)
+    if current != 100.0:
+        out.append(SpeedOverride(100.0))
+    return out
+
+
 def _last(steps: list[Step], kind: type) -> int | None:
     return next((n for n in range(len(steps) - 1, -1, -1) if type(steps[n]) is kind), None)
 
@@ -122,8 +163,8 @@ class RapidEmitter(Emitter):
     def module_name(self) -> str:
         return "MOD_" + self.program_name
 
-    LOWERINGS = Emitter.LOWERINGS + (carry_the_arc,)
-    STEPS = {**Emitter.STEPS, ArcMove: "step_arc_move"}
+    LOWERINGS = Emitter.LOWERINGS + (carry_the_arc, override_joint_speed)
+    STEPS = {**Emitter.STEPS, ArcMove: "step_arc_move", SpeedOverride: "step_speed_override"}
 
     @property
     def flavour(self) -> str:
@@ -251,6 +292,10 @@ class RapidEmitter(Emitter):
 
     def circular_motion(self, motion, move):
         return self.move("MoveC", motion, move, self.point(motion.via).name, self.point(motion.target).name)
+
+    def step_speed_override(self, step: SpeedOverride) -> list[str]:
+        note = "joint moves at the planned share of the joint speeds" if step.percent < 100 else "programmed speeds"
+        return [self.comment(note), f"{INDENT * 2}VelSet {text.trimmed(step.percent, 2)}, {VELSET_MAX_MM_S};"]
 
     # ---------------------------------------------------------------- arc, I/O flavour (the book's weld_on / weld_off)
 

@@ -202,6 +202,7 @@ def test_rapid_arcware_carries_the_arc_in_the_motion():
     text = emit(planned, "rapid").decode("latin-1")
     body = [line.strip().split()[0] for line in text.split("PROC book_weld()")[1].splitlines()
             if line.strip() and not line.strip().startswith("!")]
+    body = [word for word in body if word != "VelSet"]  # the joint-speed share: tests/test_post_rapid.py
     assert body[:10] == ["TPWrite", "ConfJ", "ConfL", "MoveAbsJ", "MoveJ", "ArcLStart", "ArcL", "ArcCEnd", "MoveL", "MoveAbsJ"]
     # RobotWare 6 Arc layouts: welddata [weld_speed, org_weld_speed, main_arc, org_arc], arcdata
     # [sched, mode, voltage, wirefeed, control, current, ...]; seamdata 12 numbers and 4 arcdata
@@ -497,6 +498,8 @@ def step_names(emitter) -> list[str]:
     out = []
     for step in emitter.steps:
         name = type(step).__name__
+        if name == "SpeedOverride":  # RAPID's joint-speed share (tests/test_post_rapid.py)
+            continue
         if hasattr(step, "index"):
             name += f"[{step.index + 1}]"
         if hasattr(step, "phase"):
@@ -537,7 +540,8 @@ def test_arcware_folds_the_arc_into_the_moves():
         "Provenance[1]", "Move[1]", "Provenance[2]", "Move[2]", "Provenance[3]", "ArcMove[3]:START",
         "Provenance[4]", "ArcMove[4]:ALONG", "Provenance[5]", "ArcMove[5]:END", "Provenance[6]", "Move[6]",
         "Provenance[7]", "Move[7]"]
-    start = emitter.steps[5]
+    (start,) = [step for step in emitter.steps if getattr(step, "phase", None) is not None
+                and step.phase.name == "START"]
     assert start.weld == emitter.weld_values(planned.motions[3])  # lit with the first weld values
     # the same program simulated keeps plain moves: Arcware lights the arc by moving
     assert "ArcMove" not in " ".join(step_names(registry.get_target("rapid")(planned, simulate=True)))
@@ -553,7 +557,8 @@ def test_arcware_after_a_joint_move_starts_the_arc_where_that_move_ends():
     at = names.index("Provenance[3]")
     assert names[at:at + 5] == ["Provenance[3]", "Move[3]", "Note", "ArcMove[3]:START", "Provenance[4]"]
     text = emit(planned, "rapid").decode("latin-1")
-    lines = [line.strip() for line in text.splitlines()]
+    lines = [line.strip() for line in text.splitlines()
+             if not line.strip().startswith(("VelSet", "! programmed speeds", "! joint moves at"))]
     at = lines.index("MoveJ p2, sp100, fine, torch\\WObj:=wobjPart;")
     assert lines[at + 1:at + 3] == ["! arc start at the point just reached",
                                     "ArcLStart p2, sp100, seam1, weld1, fine, torch\\WObj:=wobjPart;"]

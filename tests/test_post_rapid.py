@@ -69,3 +69,50 @@ def test_arla_resets_the_arc_output_before_the_first_motion():
     text = emit(fx.make_program("irb1500"), "arla").decode("ascii")
     main = text[text.index("main;"):]
     assert main.index("  DO8 = 0;") < main.index("  move ")
+
+
+# ------------------------------------------------------------------ joint moves at the planned share
+
+
+def overrides_at_each_move(text: str) -> list[tuple[str, float]]:
+    """(instruction, VelSet override in force) for every move of the program's procedure."""
+    current = 100.0
+    out = []
+    for statement in procedure(text):
+        if statement.startswith("VelSet "):
+            current = float(statement[len("VelSet "):].split(",")[0])
+        elif statement.split()[0] in ("MoveAbsJ", "MoveJ", "MoveL", "MoveC") or statement.startswith("Arc"):
+            out.append((statement.split()[0], current))
+    return out, current
+
+
+@pytest.mark.parametrize("flavour", ["io", "arcware"])
+def test_joint_moves_run_at_the_planned_share_and_welds_at_their_own_speed(flavour):
+    planned = fx.make_program("irb1400", arc=ArcControl(flavour=flavour))  # joint moves planned at 50 %
+    data = emit(planned, "rapid")
+    assert rapid_errors(data) == []
+    moves, last = overrides_at_each_move(data.decode("latin-1"))
+    assert len(moves) >= len(planned.motions)
+    for instruction, override in moves:
+        expected = 50.0 if instruction in ("MoveAbsJ", "MoveJ") else 100.0
+        assert override == expected, (instruction, override)
+    assert last == 100.0  # a program that follows runs at its own speeds
+
+
+def test_the_cells_ratio_is_the_share_when_a_move_has_none():
+    planned = fx.make_program("irb140")
+    motions = tuple(dataclasses.replace(m, joint_speed_fraction=None) for m in planned.motions)
+    settings = dataclasses.replace(planned.cell.settings, joint_move_speed_ratio=0.25)
+    cell = dataclasses.replace(planned.cell, settings=settings)
+    data = emit(dataclasses.replace(planned, motions=motions, cell=cell), "rapid")
+    moves, _ = overrides_at_each_move(data.decode("latin-1"))
+    assert {o for i, o in moves if i in ("MoveAbsJ", "MoveJ")} == {25.0}
+    assert {o for i, o in moves if i in ("MoveL", "MoveC")} == {100.0}
+    assert "VelSet 25, 5000;" in data.decode("latin-1")
+
+
+def test_at_the_full_share_no_override_is_written():
+    planned = fx.make_program("irb140")
+    motions = tuple(dataclasses.replace(m, joint_speed_fraction=1.0 if m.joint_speed_fraction else None)
+                    for m in planned.motions)
+    assert b"VelSet" not in emit(dataclasses.replace(planned, motions=motions), "rapid")
