@@ -18,7 +18,7 @@ from cad2robot.core.spatial import euler_zyx
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
 from . import text
-from .base import Emitter
+from .base import Emitter, Point
 from .errors import EmitError
 from .lowering import ArcChange, ArcOn, Move, MotionStep, Step
 
@@ -144,13 +144,33 @@ class InformEmitter(Emitter):
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
     STEPS = {**Emitter.STEPS, Junction: "step_junction"}
 
-    def point_name(self, index, motion, target, joint):
-        return f"C{index - 1:05d}"  # positions are numbered from 0, in order of first use
+    def name_points(self):
+        """Nothing here: every step gets its own position variable, made from the lowered steps (`prepare`)."""
 
-    def is_joint_target(self, motion, target):
-        return False  # home is written as a Cartesian point with its RCONF (no pulse data needed)
+    def step_targets(self, step) -> list[Target]:
+        """The points a step writes, in order: one per MOVJ/MOVL, three for a MOVC (start, circle point, end)."""
+        if isinstance(step, Junction):
+            return [step.at]
+        if isinstance(step, Move):
+            motion = step.motion
+            if motion.kind is MotionKind.CIRCULAR:
+                return [step.start, motion.via, motion.target] if step.start is not None else []
+            return [motion.target]
+        return []
 
     def prepare(self):
+        # one position variable per step, numbered from 0 in program order, as controller-written
+        # and [RDK] jobs have them: touching up one step on the pendant moves no other step
+        self.points = []
+        self.step_points: dict[int, list[str]] = {}
+        for step in self.steps:
+            names = []
+            for target in self.step_targets(step):
+                point = Point(f"C{len(self.points):05d}", target, False)
+                self.points.append(point)
+                names.append(point.name)
+            if names:
+                self.step_points[id(step)] = names
         self.rconfs = [self.rconf(point.target) for point in self.points]
 
     # ---------------------------------------------------------------- limits
@@ -291,10 +311,12 @@ class InformEmitter(Emitter):
         return self.joint_motion(motion, move)
 
     def joint_motion(self, motion, move):
-        return [f"MOVJ {self.point(motion.target).name} VJ={self.vj(motion)} PL={self.pl(move.zone_m)}"]
+        (point,) = self.step_points[id(move)]
+        return [f"MOVJ {point} VJ={self.vj(motion)} PL={self.pl(move.zone_m)}"]
 
     def linear_motion(self, motion, move):
-        return [f"MOVL {self.point(motion.target).name} V={self.v(motion)} PL={self.pl(move.zone_m, motion.arc_on)}"]
+        (point,) = self.step_points[id(move)]
+        return [f"MOVL {point} V={self.v(motion)} PL={self.pl(move.zone_m, motion.arc_on)}"]
 
     @staticmethod
     def passing_level(motion) -> int:
@@ -306,12 +328,14 @@ class InformEmitter(Emitter):
         """MOVC needs three consecutive points: arc start (where the robot is), circle point, end."""
         speed = self.v(motion)
         passing = self.passing_level(motion)
-        return [f"MOVC {self.point(move.start).name} V={speed} PL={passing}",
-                f"MOVC {self.point(motion.via).name} V={speed} PL={passing}",
-                f"MOVC {self.point(motion.target).name} V={speed} PL={self.pl(move.zone_m, motion.arc_on)}"]
+        start, via, end = self.step_points[id(move)]
+        return [f"MOVC {start} V={speed} PL={passing}",
+                f"MOVC {via} V={speed} PL={passing}",
+                f"MOVC {end} V={speed} PL={self.pl(move.zone_m, motion.arc_on)}"]
 
     def step_junction(self, step: Junction) -> list[str]:
-        return [f"MOVL {self.point(step.at).name} V={self.v(step.motion)} PL={self.passing_level(step.motion)}"]
+        (point,) = self.step_points[id(step)]
+        return [f"MOVL {point} V={self.v(step.motion)} PL={self.passing_level(step.motion)}"]
 
     def arc_tags(self, values) -> str:
         return f"AC={int(round(values.current_a))} AV={text.fixed(values.voltage_v, 1)}"

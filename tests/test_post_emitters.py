@@ -245,7 +245,7 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
     text = data.decode("ascii")
     assert "\r\n" in text and "\n" not in text.replace("\r\n", "")
     lines = text.split("\r\n")
-    assert lines[:8] == ["/JOB", "//NAME " + fx.file_name("inform")[:-4], "//POS", "///NPOS 7,0,0,0,0,0", "///USER 1", "///TOOL 1",
+    assert lines[:8] == ["/JOB", "//NAME " + fx.file_name("inform")[:-4], "//POS", "///NPOS 9,0,0,0,0,0", "///USER 1", "///TOOL 1",
                          "///POSTYPE USER", "///RECTAN"]
     assert "///DATE 1970/01/01 00:00" in lines
     # Cartesian C positions in user frame 1: a relative job framed in that user frame
@@ -260,14 +260,14 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
         "ARCON AC=150 AV=21.3",
         "MOVL C00003 V=10.0 PL=0",
         "ARCSET AC=160 AV=22.0",
-        "MOVC C00003 V=8.0 PL=1", "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=0",  # passed with the arc on
+        "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=1", "MOVC C00006 V=8.0 PL=0",  # passed with the arc on
         "ARCOF",
-        "MOVL C00006 V=100.0 PL=3",  # 50 mm zone: PL3
-        "MOVJ C00000 VJ=50.00 PL=0",
+        "MOVL C00007 V=100.0 PL=3",  # 50 mm zone: PL3
+        "MOVJ C00008 VJ=50.00 PL=0",  # home again: its own variable, as every step
     ]
     # RCONF is written again where the configuration changes (axis 4 beyond 90 deg: no flip)
     rconf = [l for l in lines if l.startswith("///RCONF")]
-    assert rconf == ["///RCONF 0,0,0,0,0,0,0,0", "///RCONF 1,0,0,0,0,0,0,0"]
+    assert rconf == ["///RCONF 0,0,0,0,0,0,0,0", "///RCONF 1,0,0,0,0,0,0,0", "///RCONF 0,0,0,0,0,0,0,0"]
     assert all(len(l) <= 33 for l in lines if l.startswith("'"))
 
 
@@ -297,11 +297,15 @@ def test_jbi_separates_two_arcs_in_a_row_with_a_linear_step_at_the_junction():
     data = emit(dataclasses.replace(planned, motions=tuple(motions)), "inform")
     assert jbi_check.check(data) == []
     moves = [l for l in data.decode("ascii").split("\r\n") if l.startswith(("MOVL", "MOVC"))]
-    at = moves.index("MOVC C00005 V=8.0 PL=0")  # end of the first arc
-    assert moves[at + 1:at + 5] == ["MOVL C00005 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=1",
-                                    "MOVC C00004 V=8.0 PL=1", "MOVC C00003 V=8.0 PL=0"]
+    at = moves.index("MOVC C00006 V=8.0 PL=0")  # end of the first arc
+    assert moves[at + 1:at + 5] == ["MOVL C00007 V=8.0 PL=1", "MOVC C00008 V=8.0 PL=1",
+                                    "MOVC C00009 V=8.0 PL=1", "MOVC C00010 V=8.0 PL=0"]
+    job, _ = jbi_check.parse(data)
+    # the junction step and the second arc's start are the first arc's end, the second arc goes back
+    assert job.positions[7] == job.positions[8] == job.positions[6]
+    assert job.positions[9] == job.positions[5] and job.positions[10] == job.positions[3]
     # the checker refuses the two runs written back to back
-    joined = data.decode("ascii").replace("MOVL C00005 V=8.0 PL=1\r\n", "", 1).encode("ascii")
+    joined = data.decode("ascii").replace("MOVL C00007 V=8.0 PL=1\r\n", "", 1).encode("ascii")
     assert any("separate the arcs" in e for e in jbi_check.check(joined))
 
 
@@ -401,7 +405,8 @@ def test_arla_checker_rejects_broken_programs(programs, broken, message):
 
 
 @pytest.mark.parametrize("broken,message", [
-    (lambda t: t.replace("///NPOS 7,", "///NPOS 8,"), "NPOS says 8"),
+    (lambda t: t.replace("///NPOS 9,", "///NPOS 8,"), "NPOS says 8"),
+    (lambda t: t.replace("MOVJ C00008", "MOVJ C00000"), "C00000 is used by more than one step"),
     (lambda t: t.replace("\r\n", "\n"), "CRLF"),
     (lambda t: t.replace("MOVL C00002", "MOVL C00042"), "C00042 is not defined"),
     (lambda t: t.replace("C00003=", "C00009=", 1), "out of order"),

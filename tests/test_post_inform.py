@@ -138,7 +138,7 @@ def test_a_five_mm_zone_where_the_weld_values_change_keeps_the_arc_moving():
     assert [line for line in lines[:at] if line.startswith("MOVL")][-1] == "MOVL C00003 V=10.0 PL=1"
     # the circle's start and circle point are passed, not stopped at, with the arc on
     assert [line for line in lines if line.startswith("MOVC")] == [
-        "MOVC C00003 V=8.0 PL=1", "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=0"]
+        "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=1", "MOVC C00006 V=8.0 PL=0"]
     # an air move with the same 5 mm zone still stops (narrower than PL1's 12.5 mm)
     assert "MOVJ C00000 VJ=50.00 PL=0" in lines
 
@@ -196,3 +196,23 @@ def test_the_cli_refuses_a_huge_zone_with_status_2(monkeypatch, tmp_path, capsys
     err = capsys.readouterr().err
     assert "zone 1000000 mm" in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+# ------------------------------------------------------------------ 8. one position variable per step
+
+
+@pytest.mark.parametrize("sample", ["book_linear_weld", "tilted_arc_seam", "box_frame_fillets"])
+def test_every_step_has_its_own_position_variable(sample, monkeypatch):
+    planned = planned_sample(sample, "hp6", monkeypatch)
+    data = job(planned)  # the checker refuses a variable used by two steps, or one no step uses
+    parsed, _ = jbi_check.parse(data)
+    steps = [line.split()[1] for _, line in parsed.instructions if line.startswith("MOV")]
+    assert len(steps) == len(set(steps)) == len(parsed.positions) == parsed.npos[0]
+    assert steps == [f"C{i:05d}" for i in range(len(steps))]  # numbered in program order
+    # home at the start and at the end: two variables, one position
+    first, last = steps[0], steps[-1]
+    assert first != last and parsed.positions[int(first[1:])] == parsed.positions[int(last[1:])]
+    # and the positions still are the plan's (read back independently)
+    from test_post_emitters import assert_matches_plan
+
+    assert_matches_plan(planned, "inform", data)

@@ -147,6 +147,7 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
         rest = rest[:-1]
     lit = False
     movc_run = 0
+    used: dict[int, int] = {}  # position index -> line of the step that uses it
     for n, line in rest:
         if m := COMMENT.match(line):
             if "'" in m.group(1):
@@ -191,8 +192,15 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
             continue
         if index not in job.positions:
             error(n, f"C{index:05d} is not defined in //POS")
+        # one position variable per step (as controller-written jobs): a touch-up moves one step only
+        if index in used:
+            error(n, f"C{index:05d} is used by more than one step (also line {used[index]})")
+        used.setdefault(index, n)
     if movc_run % 3:
         errors.append("MOVC points not in threes at the end")
+    unused = sorted(set(job.positions) - set(used))
+    if unused:
+        errors.append(f"C{unused[0]:05d} is defined but no step uses it")
     if lit:
         errors.append("the arc is still on at END")
     return job, errors

@@ -108,8 +108,9 @@ def read_jbi(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], jbi_check.J
             lit = False
         elif word in ("MOVJ", "MOVL"):
             point = line.split()[1]
-            if word == "MOVL" and moves and moves[-1].instruction == "MOVC" and moves[-1].points[-1] == point:
-                continue  # the zero-length step that separates two arcs: not a planned motion
+            if word == "MOVL" and moves and moves[-1].instruction == "MOVC" and \
+                    job.positions[int(point[1:])] == job.positions[int(moves[-1].points[-1][1:])]:
+                continue  # the zero-length step (at the arc's end) that separates two arcs: not a planned motion
             moves.append(Move(word, (point,), lit, line.split()[2], line.split()[-1]))
         elif word == "MOVC":
             pending.append(line.split()[1])
