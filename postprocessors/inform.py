@@ -139,6 +139,14 @@ class InformEmitter(Emitter):
                        doc="distances of the position levels PL=1..8 in mm, as set on the controller"),
         "speed_unit": Field("string", choices=tuple(SPEED_UNITS),
                             doc="the controller's linear-speed unit for V= (a pendant setting); default mm/s"),
+        "job": Field("string", choices=("relative", "standard"),
+                     doc="relative: XYZ positions in the user frame (needs the relative-job option); standard: "
+                         "every position in encoder pulses"),
+        "pulses_per_deg": Field("numbers", -1e7, 1e7, size=6,
+                                doc="encoder pulses per degree of axes S, L, U, R, B, T (sign = direction), read off "
+                                    "the controller"),
+        "zero_pulse": Field("numbers", -1e9, 1e9, size=6,
+                            doc="pulse count of each axis at 0 deg of the robot data's joint convention"),
     }
 
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
@@ -166,12 +174,35 @@ class InformEmitter(Emitter):
         for step in self.steps:
             names = []
             for target in self.step_targets(step):
-                point = Point(f"C{len(self.points):05d}", target, False)
+                point = Point(f"C{len(self.points):05d}", target, self.in_pulses(step))
                 self.points.append(point)
                 names.append(point.name)
             if names:
                 self.step_points[id(step)] = names
-        self.rconfs = [self.rconf(point.target) for point in self.points]
+        self.rconfs = [None if point.joint else self.rconf(point.target) for point in self.points]
+
+    @property
+    def standard_job(self) -> bool:
+        return self.setting("job", "relative") == "standard"
+
+    @property
+    def pulse_data(self) -> tuple[tuple[float, ...], tuple[float, ...]] | None:
+        """(pulses per degree, zero pulses) of the six axes from the cell, None when it gives either not."""
+        per_deg, zero = self.setting("pulses_per_deg", None), self.setting("zero_pulse", None)
+        return None if per_deg is None or zero is None else (tuple(per_deg), tuple(zero))
+
+    def in_pulses(self, step) -> bool:
+        """A standard job writes every position in pulses; a relative job its home moves, when the cell
+        gives the pulse data (home then stays where it is when the user frame is taught again)."""
+        if self.standard_job:
+            return True
+        return self.pulse_data is not None and isinstance(step, Move) and step.motion.kind is MotionKind.ABS_JOINT
+
+    def pulses(self, target: Target) -> tuple[int, ...]:
+        """Encoder pulses of a planned joint position: zero + pulses/deg * angle, per axis, rounded."""
+        per_deg, zero = self.pulse_data
+        angles = rad_to_deg(np.asarray(target.q, dtype=float))
+        return tuple(int(round(z + k * a)) for z, k, a in zip(zero, per_deg, angles))
 
     # ---------------------------------------------------------------- limits
 
@@ -185,7 +216,22 @@ class InformEmitter(Emitter):
                 problems += self.move_problems(step)
             elif isinstance(step, (ArcOn, ArcChange)):
                 problems += self.arc_problems(step)
+        if self.standard_job and self.pulse_data is None:
+            problems.append(EmitError(
+                "a standard job writes every position in encoder pulses, and the cell gives no pulse data",
+                hint="set [targets.inform] pulses_per_deg and zero_pulse (6 numbers each) to the values read off "
+                     "this NX100 (docs/cell.md), or job = \"relative\" if it has the relative-job option"))
+        given = [key for key in ("pulses_per_deg", "zero_pulse") if self.setting(key, None) is not None]
+        if len(given) == 1:
+            other = ({"pulses_per_deg", "zero_pulse"} - set(given)).pop()
+            problems.append(EmitError(f"[targets.inform] gives {given[0]} without {other}: pulses need both",
+                                      hint=f"set {other} too, read off the controller (docs/cell.md)"))
+        if self.pulse_data is not None and any(k == 0 for k in self.pulse_data[0]):
+            problems.append(EmitError("[targets.inform] pulses_per_deg has a 0: every axis has pulses",
+                                      hint="read the values off the controller (docs/cell.md)"))
         for point, values in zip(self.points, self.rconfs):
+            if values is None:
+                continue
             if len(values) != 8 or any(v not in (0, 1) for v in values):
                 problems.append(EmitError(f"RCONF {values} of {point.name} is not 8 flags of 0 or 1",
                                           hint="report this bug"))
@@ -354,16 +400,27 @@ class InformEmitter(Emitter):
     # ---------------------------------------------------------------- layout
 
     def render(self):
-        lines = ["/JOB", f"//NAME {self.program_name}", "//POS",
-                 f"///NPOS {len(self.points)},0,0,0,0,0",
-                 f"///USER {self.user_frame()}", f"///TOOL {int(self.cell.tool_number)}",
-                 "///POSTYPE USER", "///RECTAN"]
-        last_rconf = None
+        lines = ["/JOB", f"//NAME {self.program_name}", "//POS", f"///NPOS {len(self.points)},0,0,0,0,0"]
+        # positions in order; a run of pulse positions under ///POSTYPE PULSE + ///PULSE, a run of XYZ
+        # positions under the user frame's ///POSTYPE USER + ///RECTAN with their ///RCONF (the two
+        # kinds switch within one job as in the controller-written job [RDK] quotes)
+        kind = last_rconf = None
         for point, rconf in zip(self.points, self.rconfs):
+            if point.joint:
+                if kind != "pulse":
+                    lines += [f"///TOOL {int(self.cell.tool_number)}", "///POSTYPE PULSE", "///PULSE"]
+                    kind = "pulse"
+                lines.append(f"{point.name}=" + ",".join(str(v) for v in self.pulses(point.target)))
+                continue
+            if kind != "user":
+                lines += [f"///USER {self.user_frame()}", f"///TOOL {int(self.cell.tool_number)}",
+                          "///POSTYPE USER", "///RECTAN"]
+                kind, last_rconf = "user", None
             if rconf != last_rconf:
                 lines.append("///RCONF " + ",".join(str(v) for v in rconf))
                 last_rconf = rconf
             lines.append(f"{point.name}={self.position(point.target)}")
+        relative = any(not point.joint for point in self.points)
         date = source_date()
         job_comment = self.safe_comment(("SIMULATION " if self.simulate else "") + self.planned.name,
                                         max_length=COMMENT_LENGTH)
@@ -373,7 +430,12 @@ class InformEmitter(Emitter):
         # C positions in XYZ of a user frame make a relative job ([CAM], [RDK] with its relative-job
         # switch): attribute RJ and the frame the positions are relative to. The controller needs
         # Yaskawa's relative job function for it (an option on some NX100 systems).
-        lines += ["///ATTR SC,RW,RJ", f"////FRAME USER {self.user_frame()}", "///GROUP1 RB1", "NOP"]
+        # A standard job (pulse positions only) is neither: ///ATTR SC,RW as [RDK] writes it without RJ.
+        if relative:
+            lines += ["///ATTR SC,RW,RJ", f"////FRAME USER {self.user_frame()}"]
+        else:
+            lines += ["///ATTR SC,RW"]
+        lines += ["///GROUP1 RB1", "NOP"]
         # first: the unit every V= of this job is written in, which the controller must be set to
         lines.append(f"'V= unit: {self.speed_unit} (check pendant)")
         for line in self.header_comments():

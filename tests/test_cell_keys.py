@@ -106,6 +106,8 @@ def baseline(robot: str, sample: str, target: str | None, extra: dict):
 
 # the book's seam 300 mm further out: its elbow margin is 69..94 deg there (the default cell's: 103..122)
 FAR = {"wobj": {"origin_mm": [1050.0, -350.0, 200.0]}}
+# pulse data of a made-up HP6 for the INFORM pulse keys (a real cell reads them off its controller)
+PULSES = {"targets": {"inform": {"pulses_per_deg": [1000, 1000, 1000, 800, 800, 500], "zero_pulse": [0] * 6}}}
 # key -> (robot, sample, target, new value in file units, what must change[, other sections for both runs])
 # "program": the emitted text; "plan": trajectory or report; "fails:<check>": the plan is refused by it;
 # "robot": the cell's robot limits
@@ -160,6 +162,10 @@ EFFECTS = {
     "arc.schedule_base": ("irb1500", "book_linear_weld", None, 5, "program"),
     "targets.inform.pl_mm": ("hp6", "book_linear_weld", None, [5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 640.0], "program"),
     "targets.inform.speed_unit": ("hp6", "book_linear_weld", None, "cm/min", "program"),
+    "targets.inform.job": ("hp6", "book_linear_weld", None, "standard", "program", PULSES),
+    "targets.inform.pulses_per_deg": ("hp6", "book_linear_weld", None, [900, 900, 900, 900, 900, 900], "program",
+                                      PULSES),
+    "targets.inform.zero_pulse": ("hp6", "book_linear_weld", None, [5, 5, 5, 5, 5, 5], "program", PULSES),
     "collision.enabled": ("irb1400", "book_linear_weld", None, False, "plan"),
     "collision.torch_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:torch_clearance"),
     "collision.link_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:link_clearance"),
@@ -183,8 +189,10 @@ def test_the_key_takes_effect(key, tmp_path):
         return
     section, _, name = key.rpartition(".")
     sections = {k: dict(v) for k, v in extra.items()}
-    if section.startswith("targets."):
-        sections["targets"] = {section.split(".", 1)[1]: {name: value}}
+    if section.startswith("targets."):  # the key over the table the probe gives both runs
+        target_name = section.split(".", 1)[1]
+        tables = dict(sections.get("targets", {}))
+        sections["targets"] = {**tables, target_name: {**tables.get(target_name, {}), name: value}}
     elif section:
         sections.setdefault(section, {})[name] = value
     if not section:  # the top-level `name`: the cell's name, carried into the report

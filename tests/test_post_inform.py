@@ -216,3 +216,125 @@ def test_every_step_has_its_own_position_variable(sample, monkeypatch):
     from test_post_emitters import assert_matches_plan
 
     assert_matches_plan(planned, "inform", data)
+
+
+# ------------------------------------------------------------------ 2. standard (pulse) jobs
+
+# made-up pulse data for the tests (a real cell reads them off its controller): pulses per degree with
+# a sign (direction) and the count at 0 deg, per axis S, L, U, R, B, T
+PPD = (1000.0, -1100.0, 1200.5, 800.0, 900.0, 500.0)
+ZERO = (0.0, 100.0, -200.0, 0.0, 50.0, 12.0)
+PULSE_DATA = {"pulses_per_deg": PPD, "zero_pulse": ZERO}
+
+
+def by_hand(q_rad) -> tuple[int, ...]:
+    return tuple(int(round(z + k * float(np.degrees(a)))) for z, k, a in zip(ZERO, PPD, q_rad))
+
+
+def test_a_standard_job_writes_every_step_in_pulses_from_the_planned_joints():
+    planned = fx.make_program("hp6")
+    data = job(planned, job="standard", **PULSE_DATA)
+    text = data.decode("ascii")
+    lines = text.split("\r\n")
+    assert lines[4:7] == ["///TOOL 1", "///POSTYPE PULSE", "///PULSE"]
+    assert "///RECTAN" not in text and "///RCONF" not in text and "///USER" not in text
+    assert "///ATTR SC,RW\r\n///GROUP1 RB1\r\n" in text and "RJ" not in text and "////FRAME" not in text
+    parsed, _ = jbi_check.parse(data)
+    assert parsed.positions == {} and len(parsed.pulses) == parsed.npos[0]
+    # each step's pulses, by hand from the planned joints of the point it goes to
+    steps = [line.split()[1] for _, line in parsed.instructions if line.startswith("MOV")]
+    expected = []
+    for motion in planned.motions:
+        if motion.kind.value == "circular":
+            expected += [None, motion.via, motion.target]  # the arc's start: the target before
+        else:
+            expected.append(motion.target)
+    assert len(steps) == len(expected)
+    for n, (step, target) in enumerate(zip(steps, expected)):
+        target = target if target is not None else expected[n - 1]
+        assert parsed.pulses[int(step[1:])] == by_hand(target.q)
+    # and read back independently: joint angles within half a pulse of the plan
+    points, moves, _ = readback.read_jbi(data, PPD, ZERO)
+    for motion, move in zip(planned.motions, moves):
+        read = points[move.points[-1]].joints_deg
+        assert np.all(np.abs(read - np.degrees(motion.target.q)) <= 0.5 / np.abs(PPD) + 1e-9)
+
+
+def test_a_standard_job_without_pulse_data_is_refused_with_the_advice():
+    planned = fx.make_program("hp6")
+    for partial in ({}, {"pulses_per_deg": PPD}, {"zero_pulse": ZERO}):
+        with pytest.raises(EmitError, match="no pulse data") as caught:
+            job(planned, job="standard", **partial)
+        assert caught.value.exit_code == 4
+        assert "pulses_per_deg" in str(caught.value) and "read off" in str(caught.value)
+
+
+def test_a_relative_job_writes_home_in_pulses_when_the_cell_gives_them():
+    planned = fx.make_program("hp6")
+    data = job(planned, **PULSE_DATA)
+    parsed, _ = jbi_check.parse(data)
+    steps = [line.split()[1] for _, line in parsed.instructions if line.startswith("MOV")]
+    home = planned.motions[0].target
+    assert set(parsed.pulses) == {int(steps[0][1:]), int(steps[-1][1:])}  # the two home moves
+    assert parsed.pulses[int(steps[0][1:])] == parsed.pulses[int(steps[-1][1:])] == by_hand(home.q)
+    assert len(parsed.positions) == len(steps) - 2
+    text = data.decode("ascii")
+    assert "///ATTR SC,RW,RJ\r\n////FRAME USER 1\r\n" in text
+    # after the pulse block the user-frame block is opened again, RCONF with it
+    lines = text.split("\r\n")
+    at = lines.index(f"{steps[-1]}=" + ",".join(str(v) for v in by_hand(home.q)))
+    assert lines[at - 3:at] == ["///TOOL 1", "///POSTYPE PULSE", "///PULSE"]
+    assert lines[lines.index("C00001=" + text.split("C00001=")[1].split("\r\n")[0]) - 5:][:4] == [
+        "///USER 1", "///TOOL 1", "///POSTYPE USER", "///RECTAN"]
+    # without the data home stays an XYZ position with its RCONF (as before)
+    parsed, _ = jbi_check.parse(job(planned))
+    assert parsed.pulses == {}
+
+
+def test_the_checker_refuses_pulses_where_xyz_belong_and_the_other_way():
+    planned = fx.make_program("hp6")
+    text = job(planned, job="standard", **PULSE_DATA).decode("ascii")
+    assert any("not a //POS line" in e for e in  # whole pulse counts are no XYZ position
+               jbi_check.check(text.replace("///POSTYPE PULSE\r\n///PULSE", "///POSTYPE USER\r\n///RECTAN")
+                               .encode("ascii")))
+    assert any("expected ///ATTR SC,RW" in e for e in jbi_check.check(text.replace("///ATTR SC,RW", "///ATTR SC,RW,RJ")
+                                                                         .encode("ascii")))
+
+
+def test_the_job_kind_and_pulse_data_are_checked_by_the_loader(tmp_path):
+    from compiler.cell import default_cell_path
+
+    for extra, what in [('job = "pulse"', "'pulse' is not one of 'relative', 'standard'"),
+                        ("pulses_per_deg = [1, 2, 3]", "a list of 6 numbers")]:
+        path = tmp_path / "cell.toml"
+        path.write_text(default_cell_path("hp6").read_text() + f"\n[targets.inform]\n{extra}\n")
+        with pytest.raises(CellError, match=re.escape(what)):
+            cad2robot.load_cell("hp6", path)
+
+
+def test_the_cli_writes_a_standard_job_of_a_planned_sample_or_refuses_it(tmp_path, capsys):
+    from compiler.cell import default_cell_path
+
+    from cad2robot import cli
+
+    sample = str(fx.__file__).rsplit("/", 2)[0] + "/samples/book_linear_weld.dxf"
+    path = tmp_path / "cell.toml"
+    base = default_cell_path("hp6").read_text()
+    path.write_text(base + '\n[targets.inform]\njob = "standard"\n')
+    assert cli.main(["compile", sample, "--robot", "hp6", "--cell", str(path), "-o", str(tmp_path / "a")]) == 4
+    assert "pulses_per_deg" in capsys.readouterr().err and not (tmp_path / "a").exists()
+    path.write_text(base + f'\n[targets.inform]\njob = "standard"\npulses_per_deg = {list(PPD)}\n'
+                           f'zero_pulse = {list(ZERO)}\n')
+    assert cli.main(["compile", sample, "--robot", "hp6", "--cell", str(path), "-o", str(tmp_path / "b")]) == 0
+    (written,) = (tmp_path / "b").iterdir()
+    parsed, errors = jbi_check.parse(written.read_bytes())
+    assert errors == [] and parsed.positions == {} and len(parsed.pulses) == parsed.npos[0] > 4
+
+
+def test_half_the_pulse_data_is_refused_not_ignored():
+    planned = fx.make_program("hp6")
+    for half, missing in (({"pulses_per_deg": PPD}, "zero_pulse"), ({"zero_pulse": ZERO}, "pulses_per_deg")):
+        with pytest.raises(EmitError, match=f"without {missing}"):
+            job(planned, **half)
+    with pytest.raises(EmitError, match="has a 0"):
+        job(planned, pulses_per_deg=(1000.0, 0.0, 1.0, 1.0, 1.0, 1.0), zero_pulse=ZERO)

@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 NUM = r"-?\d+\.\d+"
 POSITION = re.compile(rf"C(\d{{5}})=({NUM}),({NUM}),({NUM}),({NUM}),({NUM}),({NUM})\Z")
+PULSES = re.compile(r"C(\d{5})=(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+)\Z")  # encoder pulses, whole
 NAME = re.compile(r"//NAME ([A-Z][A-Z0-9_]{0,7})\Z")
 NPOS = re.compile(r"///NPOS (\d+),(\d+),(\d+),(\d+),(\d+),(\d+)\Z")
 RCONF = re.compile(r"///RCONF ([01](?:,[01]){7})\Z")  # NX100: 8 fields, never negative
@@ -33,6 +34,7 @@ class Job:
     user: int | None = None
     tool: int | None = None
     positions: dict[int, tuple[list[float], tuple[int, ...]]] = field(default_factory=dict)  # index -> (6 values, RCONF)
+    pulses: dict[int, tuple[int, ...]] = field(default_factory=dict)  # index -> 6 pulse counts (///PULSE positions)
     instructions: list[tuple[int, str]] = field(default_factory=list)  # (line number, text), comments excluded
     comments: list[str] = field(default_factory=list)
     date: str = ""
@@ -81,7 +83,8 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
     if m and m is not True:
         job.npos = tuple(int(v) for v in m.groups())
     rconf = None
-    postype = rectan = False
+    postype = None  # "USER" or "PULSE", as the last ///POSTYPE said
+    form = None  # "RECTAN" or "PULSE", as the line after it said
     expected_index = 0
     n = None
     for n, line in it:
@@ -91,15 +94,27 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
             job.user = int(m.group(1))
         elif m := re.fullmatch(r"///TOOL (\d+)", line):
             job.tool = int(m.group(1))
-        elif line == "///POSTYPE USER":
-            postype = True
-        elif line == "///RECTAN":
-            rectan = True
+        elif m := re.fullmatch(r"///POSTYPE (USER|PULSE)", line):
+            postype, form, rconf = m.group(1), None, None  # a new kind of position: its RCONF again
+        elif line in ("///RECTAN", "///PULSE"):
+            form = line[3:]
+            if (postype, form) not in (("USER", "RECTAN"), ("PULSE", "PULSE")):
+                error(n, f"{line} after ///POSTYPE {postype}")
         elif m := RCONF.match(line):
+            if postype != "USER":
+                error(n, "///RCONF outside a ///POSTYPE USER block")
             rconf = tuple(int(v) for v in m.group(1).split(","))
+        elif (m := PULSES.match(line)) and postype == "PULSE":
+            index = int(m.group(1))
+            if form != "PULSE" or job.tool is None:
+                error(n, "pulse position before ///TOOL, ///POSTYPE PULSE and ///PULSE")
+            if index != expected_index:
+                error(n, f"C{index:05d} out of order: expected C{expected_index:05d}")
+            expected_index = index + 1
+            job.pulses[index] = tuple(int(v) for v in m.groups()[1:])
         elif m := POSITION.match(line):
             index = int(m.group(1))
-            if not (postype and rectan and rconf is not None):
+            if not (postype == "USER" and form == "RECTAN" and rconf is not None):
                 error(n, "C position before ///POSTYPE USER, ///RECTAN and ///RCONF")
             if job.user is None or job.tool is None:
                 error(n, "C position before ///USER and ///TOOL")
@@ -115,8 +130,9 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
     else:
         errors.append("no //INST section")
         return job, errors
-    if job.npos and job.npos[0] != len(job.positions):
-        errors.append(f"///NPOS says {job.npos[0]} robot positions, the file has {len(job.positions)}")
+    if job.npos and job.npos[0] != len(job.positions) + len(job.pulses):
+        errors.append(f"///NPOS says {job.npos[0]} robot positions, the file has "
+                      f"{len(job.positions) + len(job.pulses)}")
     if job.npos and any(job.npos[1:]):
         errors.append("///NPOS counts base/station points or variables the file does not have")
     _, m = expect(DATE, "///DATE YYYY/MM/DD HH:MM")
@@ -128,8 +144,12 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
         except ValueError:
             errors.append(f"///DATE {m.group(0)[8:]} is not a date")
     rest = list(it)
-    # Cartesian C positions in a user frame: a relative job, framed in the ///USER frame of //POS
-    header = ["///ATTR SC,RW,RJ", f"////FRAME USER {job.user}", "///GROUP1 RB1", "NOP"]
+    # Cartesian C positions in a user frame: a relative job, framed in the ///USER frame of //POS;
+    # pulse positions only: a standard job
+    if job.positions:
+        header = ["///ATTR SC,RW,RJ", f"////FRAME USER {job.user}", "///GROUP1 RB1", "NOP"]
+    else:
+        header = ["///ATTR SC,RW", "///GROUP1 RB1", "NOP"]
     if rest and re.fullmatch(r"///COMM [ -~]{1,32}", rest[0][1]):
         rest = rest[1:]
     for want in header:
@@ -190,7 +210,7 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
         else:
             error(n, f"unknown instruction {line!r}")
             continue
-        if index not in job.positions:
+        if index not in job.positions and index not in job.pulses:
             error(n, f"C{index:05d} is not defined in //POS")
         # one position variable per step (as controller-written jobs): a touch-up moves one step only
         if index in used:
@@ -198,7 +218,7 @@ def parse(data: bytes) -> tuple[Job, list[str]]:
         used.setdefault(index, n)
     if movc_run % 3:
         errors.append("MOVC points not in threes at the end")
-    unused = sorted(set(job.positions) - set(used))
+    unused = sorted((set(job.positions) | set(job.pulses)) - set(used))
     if unused:
         errors.append(f"C{unused[0]:05d} is defined but no step uses it")
     if lit:

@@ -92,11 +92,16 @@ def yaskawa_rotation(rx, ry, rz) -> np.ndarray:
     return Rotation.from_euler("xyz", [rx, ry, rz], degrees=True).as_matrix()
 
 
-def read_jbi(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], jbi_check.Job]:
+def read_jbi(data: bytes, pulses_per_deg=None, zero_pulse=None) -> tuple[dict[str, ReadPoint], list[Move],
+                                                                         jbi_check.Job]:
+    """Pulse positions become joint angles with the cell's `pulses_per_deg` / `zero_pulse`."""
     job, errors = jbi_check.parse(data)
     assert not errors, errors
     points = {f"C{i:05d}": ReadPoint(np.array(v[:3]), yaskawa_rotation(*v[3:]), rconf)
               for i, (v, rconf) in job.positions.items()}
+    for i, counts in job.pulses.items():
+        assert pulses_per_deg is not None, "a pulse position needs the pulse data to be read"
+        points[f"C{i:05d}"] = ReadPoint(joints_deg=(np.array(counts) - np.array(zero_pulse)) / np.array(pulses_per_deg))
     moves: list[Move] = []
     lit = False
     pending: list[str] = []
@@ -108,8 +113,11 @@ def read_jbi(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], jbi_check.J
             lit = False
         elif word in ("MOVJ", "MOVL"):
             point = line.split()[1]
-            if word == "MOVL" and moves and moves[-1].instruction == "MOVC" and \
-                    job.positions[int(point[1:])] == job.positions[int(moves[-1].points[-1][1:])]:
+            def at(name):
+                index = int(name[1:])
+                return job.positions.get(index, job.pulses.get(index))
+
+            if word == "MOVL" and moves and moves[-1].instruction == "MOVC" and at(point) == at(moves[-1].points[-1]):
                 continue  # the zero-length step (at the arc's end) that separates two arcs: not a planned motion
             moves.append(Move(word, (point,), lit, line.split()[2], line.split()[-1]))
         elif word == "MOVC":
