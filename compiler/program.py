@@ -38,7 +38,7 @@ class ArcControl:
     voltage_output: str = "aoVoltage"  # analog output, volts
     wire_feed_output: str = "aoWireFeed"  # analog output, m/min
     arc_ok_input: str | None = "diArcEst"  # digital input "arc established", waited on
-    schedule_base: int = 1  # first weld-schedule / condition-file number (ARLA, INFORM)
+    schedule_base: int = 1  # first weld-schedule / condition-file number (ARLA, RAPID Arcware sched)
 
 
 @dataclass(frozen=True, eq=False)

@@ -202,6 +202,8 @@ class RapidEmitter(Emitter):
         if self.flavour not in ("io", "arcware"):
             problems.append(EmitError(f"arc flavour {self.flavour!r} is not known to target {self.name}",
                                       hint='set [arc] flavour = "io" or "arcware" in the cell file'))
+        if self.arcware:
+            problems += self.arcware_problems()
         if self.flavour == "io" and not self.simulate and self.burns_the_arc():
             for what in IO_SIGNALS:
                 value = getattr(self.cell.arc, what)
@@ -211,6 +213,25 @@ class RapidEmitter(Emitter):
                     problems.append(EmitError(
                         f"cell {what} {value!r} is not a RAPID signal name (a letter, then letters, digits, _; "
                         f"at most {self.max_identifier} characters)", hint="fix [arc] in the cell file"))
+        return problems
+
+    def arcware_problems(self) -> list[EmitError]:
+        """What Arcware data cannot be written without: a wire feed and a schedule number for every weld."""
+        problems = []
+        said = set()
+        for index, motion in enumerate(self.motions):
+            if not motion.arc_on or motion.label.wire_feed_m_min is not None or motion.label.text in said:
+                continue
+            said.add(motion.label.text)  # once per label, at its first weld motion
+            src = motion.source
+            problems.append(EmitError(
+                f"{self.where(motion, index)}: Arcware's arcdata needs a wire feed, the WELD label "
+                "gives none (a job-mode or synergic power source reads 0 as no wire)",
+                file=src.file if src else None,
+                hint="give the wire feed in m/min in the label (WELD <type> <A> <V> <wire> <speed> <zone>)"))
+        if self.welds and int(self.cell.arc.schedule_base) < 1:
+            problems.append(EmitError("[arc] schedule_base 0 would make Arcware's first sched 0 (no power-source job)",
+                                      hint="set [arc] schedule_base to the first job / program number, 1 or more"))
         return problems
 
     def speed_name(self, speed_m_s: float) -> str:
@@ -350,11 +371,18 @@ class RapidEmitter(Emitter):
                           self.zone_name(step.zone_m), self.tool_args()])
         return [f"{INDENT * 2}Arc{'C' if circular else 'L'}{step.phase.value} {args};"]
 
-    @staticmethod
-    def arcdata(values: WeldValues) -> str:
-        """[sched, mode, voltage, wirefeed, control, current, voltage2, wirefeed2, control2] (RobotWare Arc)."""
+    def schedule(self, values: WeldValues) -> int:
+        """The power source's job / program number of these weld values: the cell's [arc] schedule_base
+        for the first distinct values, then one up for each next (as the ARLA schedules)."""
+        return int(self.cell.arc.schedule_base) + list(self.welds).index(values)
+
+    def arcdata(self, values: WeldValues) -> str:
+        """[sched, mode, voltage, wirefeed, control, current, voltage2, wirefeed2, control2] (RobotWare Arc).
+
+        sched is the power source's job or synergic program, never 0 (no job); the wire feed is the
+        label's (a missing one is refused in `problems`: a synergic source reads it as its set value)."""
         wire = 0.0 if values.wire_feed_m_min is None else values.wire_feed_m_min
-        return (f"[0,0,{text.trimmed(values.voltage_v, 2)},{text.trimmed(wire, 2)},0,"
+        return (f"[{self.schedule(values)},0,{text.trimmed(values.voltage_v, 2)},{text.trimmed(wire, 2)},0,"
                 f"{text.trimmed(values.current_a, 1)},0,0,0]")
 
     def arcware_data(self) -> list[str]:
@@ -452,6 +480,15 @@ class RapidEmitter(Emitter):
 
 class RapidS4CEmitter(RapidEmitter):
     """S4C+ RAPID program (`.prg`): `%%%` header, identifiers kept to 16 characters."""
+
+    def arcware_problems(self):
+        # S4C+ Arcware (RobotWare 3/4) is ArcL\On / ArcL / ArcL\Off with seamdata / welddata of its
+        # own layout (REFERENCE.md section 8), which no manual here gives: refused, not guessed
+        return [EmitError("Arcware on the S4C+ (RobotWare 3/4: ArcL\\On, ArcL, ArcL\\Off with its own seamdata and "
+                          "welddata) is not written: its data layout is not known here, and the IRC5 instructions "
+                          "(ArcLStart, ArcLEnd) do not load on an S4C+",
+                          hint='set [arc] flavour = "io" (weld_on / weld_off on the cell\'s I/O), or write for an '
+                               'IRC5 with --target rapid')]
 
     name = "rapid-s4c"
     controllers = ("S4C",)  # S4C and S4C+

@@ -116,3 +116,12 @@ def file_name(target: str, wanted: str = "book_weld", simulate: bool = False) ->
 
     emitter = registry.get_target(target)
     return emitter.name_rules.derived(wanted, simulate=simulate) + emitter.file_suffix
+
+
+def with_wire_feed(planned: PlannedProgram, wire_feed_m_min: float = 7.0) -> PlannedProgram:
+    """The same program with a wire feed on every weld label that has none (Arcware needs one)."""
+    import dataclasses
+
+    motions = tuple(dataclasses.replace(m, label=dataclasses.replace(m.label, wire_feed_m_min=wire_feed_m_min))
+                    if m.arc_on and m.label.wire_feed_m_min is None else m for m in planned.motions)
+    return dataclasses.replace(planned, motions=motions)

@@ -133,8 +133,10 @@ def test_output_is_deterministic(programs, robot, target, monkeypatch):
 @pytest.mark.parametrize("flavour", ["io", "arcware"])
 @pytest.mark.parametrize("target", ["rapid", "rapid-s4c"])
 def test_rapid_passes_rapidchecker(programs, target, flavour):
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour=flavour))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour=flavour)))
     for simulate in (False, True):
+        if target == "rapid-s4c" and flavour == "arcware" and not simulate:
+            continue  # S4C+ Arcware is refused (tests/test_post_rapid.py)
         assert rapid_errors(emit(planned, target, simulate), s4c=target == "rapid-s4c") == []
 
 
@@ -198,7 +200,7 @@ def test_rapid_s4c_header_and_short_identifiers():
 
 
 def test_rapid_arcware_carries_the_arc_in_the_motion():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     text = emit(planned, "rapid").decode("latin-1")
     body = [line.strip().split()[0] for line in text.split("PROC book_weld()")[1].splitlines()
             if line.strip() and not line.strip().startswith("!")]
@@ -206,8 +208,9 @@ def test_rapid_arcware_carries_the_arc_in_the_motion():
     assert body[:10] == ["TPWrite", "ConfJ", "ConfL", "MoveAbsJ", "MoveJ", "ArcLStart", "ArcL", "ArcCEnd", "MoveL", "MoveAbsJ"]
     # RobotWare 6 Arc layouts: welddata [weld_speed, org_weld_speed, main_arc, org_arc], arcdata
     # [sched, mode, voltage, wirefeed, control, current, ...]; seamdata 12 numbers and 4 arcdata
-    assert "PERS welddata weld1:=[10,0,[0,0,21.3,0,0,150,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
-    assert "PERS welddata weld2:=[8,0,[0,0,22,6.5,0,160,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
+    # sched from the cell's schedule_base (1) up, the wire feed as labelled (7 m/min given to the first weld)
+    assert "PERS welddata weld1:=[10,0,[1,0,21.3,7,0,150,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
+    assert "PERS welddata weld2:=[8,0,[2,0,22,6.5,0,160,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
     seam = re.search(r"PERS seamdata seam1:=\[(.*)\];", text).group(1)
     assert seam.count("[") == 4 and len(re.sub(r"\[[^]]*\]", "A", seam).split(",")) == 16
     assert text.count("PERS welddata") == 2  # two distinct weld values
@@ -222,7 +225,7 @@ def test_rapid_arcware_on_a_planned_arc_seam(monkeypatch):
     monkeypatch.chdir(ug.REPO)
     planned = ug.planned("tilted_arc_seam", "irb1400")
     cell = dataclasses.replace(planned.cell, arc=ArcControl(flavour="arcware"))
-    data = emit(dataclasses.replace(planned, cell=cell), "rapid")
+    data = emit(fx.with_wire_feed(dataclasses.replace(planned, cell=cell)), "rapid")
     assert rapid_errors(data) == []
     assert_matches_plan(planned, "rapid", data)
     instructions = [l.split()[0] for l in data.decode("latin-1").splitlines() if l.strip().startswith("Arc")]
@@ -539,7 +542,7 @@ def test_a_simulation_lowers_the_arc_steps_to_notes(programs):
 
 
 def test_arcware_folds_the_arc_into_the_moves():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     emitter = registry.get_target("rapid")(planned)
     assert step_names(emitter) == [
         "Provenance[1]", "Move[1]", "Provenance[2]", "Move[2]", "Provenance[3]", "ArcMove[3]:START",
@@ -553,7 +556,7 @@ def test_arcware_folds_the_arc_into_the_moves():
 
 
 def test_arcware_after_a_joint_move_starts_the_arc_where_that_move_ends():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     motions = list(planned.motions)
     motions[2] = dataclasses.replace(motions[2], kind=MotionKind.JOINT, joint_speed_fraction=0.3)
     planned = dataclasses.replace(planned, motions=tuple(motions))
@@ -678,7 +681,7 @@ def test_broken_motions_are_all_reported_and_nothing_else_is_tried(programs):
 
 
 def test_arcware_refuses_a_program_that_starts_with_the_arc_on():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     planned = dataclasses.replace(planned, motions=planned.motions[3:])
     with pytest.raises(EmitError, match=r"^motion 1 \(weld linear\).*: the program starts with the arc on") as caught:
         emit(planned, "rapid")
