@@ -330,6 +330,14 @@ class InformEmitter(Emitter):
     def v(self, motion: Motion) -> str:
         return text.fixed(self.speed_value(motion.speed_m_s), 1)
 
+    def header_comments(self):
+        # INFORM names no work object or tool: say which user frame and tool number hold the cell's
+        # [wobj] name and torch, so the operator can check them on the pendant
+        lines = super().header_comments()
+        return [f"work object {self.cell.wobj_name} (drawing origin) = user frame {self.user_frame()}; "
+                f"tool {self.cell.tool.name} = tool {int(self.cell.tool_number)}"
+                if line.startswith("work object:") else line for line in lines]
+
     # ---------------------------------------------------------------- instructions
 
     def comment(self, line):
