@@ -18,7 +18,7 @@ from cad2robot.core.spatial import euler_zyx
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
 from . import text
-from .base import Emitter
+from .base import Emitter, Point
 from .errors import EmitError
 from .lowering import ArcChange, ArcOn, Move, MotionStep, Step
 
@@ -57,10 +57,14 @@ CURRENT_RANGE_A = (1.0, 999.0)
 VOLTAGE_RANGE_V = (0.1, 50.0)
 # VJ= is a share of the joint speed limits, 0.01..100.00 % with two decimals ([INF] part 4, [RDK]).
 VJ_RANGE = (0.01, 100.0)
-# V= is the TCP speed in mm/s with one decimal ([INF] part 4, [IMD], [RDK] `V=100.0`). The unit is a
-# controller setting: cells set to cm/min read the same number as cm/min ([RDK] converts to cm/min
-# for such controllers), i.e. 6 times too slow: check the NX100's speed unit before running.
-V_MIN_MM_S = 0.1
+# V= is the TCP speed with one decimal ([INF] part 4, [IMD], [RDK] `V=100.0`) in the controller's
+# linear-speed unit, a pendant setting the job cannot state (REFERENCE.md section 8): mm/s, cm/min,
+# mm/min or in/min. [RDK] always writes cm/min (speed_mm_s * 60 / 10). The cell names the unit
+# ([targets.inform] speed_unit); the default mm/s is said in the job's first comment. Numbers per
+# mm/s, exact: 1 mm/s = 6 cm/min = 60 mm/min = 60 / 25.4 in/min.
+SPEED_UNITS = {"mm/s": 1.0, "cm/min": 6.0, "mm/min": 60.0, "in/min": 60.0 / 25.4}
+DEFAULT_SPEED_UNIT = "mm/s"
+V_MIN = 0.1  # the smallest V= with one decimal, in the job's unit
 
 def yaskawa_angles_deg(rotation: np.ndarray) -> np.ndarray:
     """Rx, Ry, Rz in degrees of a rotation, Yaskawa's convention: R = Rz(rz) @ Ry(ry) @ Rx(rx).
@@ -127,25 +131,78 @@ class InformEmitter(Emitter):
     comment_forbidden = "'"  # a comment is ' to the end of the line: keep the text free of more
     max_identifier = NAME_LENGTH
     upper_names = True
+    # //NAME: 8 characters (REFERENCE.md section 7), capitals ([RDK]'s and the controller's jobs);
+    # 8 leave no room for _SIM: the simulation's job ends in _S
+    name_rules = text.NameRules(NAME_LENGTH, upper=True, simulate_suffix="_S", what="NX100 job name")
     settings_schema = {
         "pl_mm": Field("numbers", 0.001, 10000.0, size=8, increasing=True,
                        doc="distances of the position levels PL=1..8 in mm, as set on the controller"),
+        "speed_unit": Field("string", choices=tuple(SPEED_UNITS),
+                            doc="the controller's linear-speed unit for V= (a pendant setting); default mm/s"),
+        "job": Field("string", choices=("relative", "standard"),
+                     doc="relative: XYZ positions in the user frame (needs the relative-job option); standard: "
+                         "every position in encoder pulses"),
+        "pulses_per_deg": Field("numbers", -1e7, 1e7, size=6,
+                                doc="encoder pulses per degree of axes S, L, U, R, B, T (sign = direction), read off "
+                                    "the controller"),
+        "zero_pulse": Field("numbers", -1e9, 1e9, size=6,
+                            doc="pulse count of each axis at 0 deg of the robot data's joint convention"),
     }
 
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
     STEPS = {**Emitter.STEPS, Junction: "step_junction"}
 
-    def make_program_name(self, wanted):
-        return self.names.take(wanted or "WELD", prefix="J")
+    def name_points(self):
+        """Nothing here: every step gets its own position variable, made from the lowered steps (`prepare`)."""
 
-    def point_name(self, index, motion, target, joint):
-        return f"C{index - 1:05d}"  # positions are numbered from 0, in order of first use
-
-    def is_joint_target(self, motion, target):
-        return False  # home is written as a Cartesian point with its RCONF (no pulse data needed)
+    def step_targets(self, step) -> list[Target]:
+        """The points a step writes, in order: one per MOVJ/MOVL, three for a MOVC (start, circle point, end)."""
+        if isinstance(step, Junction):
+            return [step.at]
+        if isinstance(step, Move):
+            motion = step.motion
+            if motion.kind is MotionKind.CIRCULAR:
+                return [step.start, motion.via, motion.target] if step.start is not None else []
+            return [motion.target]
+        return []
 
     def prepare(self):
-        self.rconfs = [self.rconf(point.target) for point in self.points]
+        # one position variable per step, numbered from 0 in program order, as controller-written
+        # and [RDK] jobs have them: touching up one step on the pendant moves no other step
+        self.points = []
+        self.step_points: dict[int, list[str]] = {}
+        for step in self.steps:
+            names = []
+            for target in self.step_targets(step):
+                point = Point(f"C{len(self.points):05d}", target, self.in_pulses(step))
+                self.points.append(point)
+                names.append(point.name)
+            if names:
+                self.step_points[id(step)] = names
+        self.rconfs = [None if point.joint else self.rconf(point.target) for point in self.points]
+
+    @property
+    def standard_job(self) -> bool:
+        return self.setting("job", "relative") == "standard"
+
+    @property
+    def pulse_data(self) -> tuple[tuple[float, ...], tuple[float, ...]] | None:
+        """(pulses per degree, zero pulses) of the six axes from the cell, None when it gives either not."""
+        per_deg, zero = self.setting("pulses_per_deg", None), self.setting("zero_pulse", None)
+        return None if per_deg is None or zero is None else (tuple(per_deg), tuple(zero))
+
+    def in_pulses(self, step) -> bool:
+        """A standard job writes every position in pulses; a relative job its home moves, when the cell
+        gives the pulse data (home then stays where it is when the user frame is taught again)."""
+        if self.standard_job:
+            return True
+        return self.pulse_data is not None and isinstance(step, Move) and step.motion.kind is MotionKind.ABS_JOINT
+
+    def pulses(self, target: Target) -> tuple[int, ...]:
+        """Encoder pulses of a planned joint position: zero + pulses/deg * angle, per axis, rounded."""
+        per_deg, zero = self.pulse_data
+        angles = rad_to_deg(np.asarray(target.q, dtype=float))
+        return tuple(int(round(z + k * a)) for z, k, a in zip(zero, per_deg, angles))
 
     # ---------------------------------------------------------------- limits
 
@@ -159,7 +216,22 @@ class InformEmitter(Emitter):
                 problems += self.move_problems(step)
             elif isinstance(step, (ArcOn, ArcChange)):
                 problems += self.arc_problems(step)
+        if self.standard_job and self.pulse_data is None:
+            problems.append(EmitError(
+                "a standard job writes every position in encoder pulses, and the cell gives no pulse data",
+                hint="set [targets.inform] pulses_per_deg and zero_pulse (6 numbers each) to the values read off "
+                     "this NX100 (docs/cell.md), or job = \"relative\" if it has the relative-job option"))
+        given = [key for key in ("pulses_per_deg", "zero_pulse") if self.setting(key, None) is not None]
+        if len(given) == 1:
+            other = ({"pulses_per_deg", "zero_pulse"} - set(given)).pop()
+            problems.append(EmitError(f"[targets.inform] gives {given[0]} without {other}: pulses need both",
+                                      hint=f"set {other} too, read off the controller (docs/cell.md)"))
+        if self.pulse_data is not None and any(k == 0 for k in self.pulse_data[0]):
+            problems.append(EmitError("[targets.inform] pulses_per_deg has a 0: every axis has pulses",
+                                      hint="read the values off the controller (docs/cell.md)"))
         for point, values in zip(self.points, self.rconfs):
+            if values is None:
+                continue
             if len(values) != 8 or any(v not in (0, 1) for v in values):
                 problems.append(EmitError(f"RCONF {values} of {point.name} is not 8 flags of 0 or 1",
                                           hint="report this bug"))
@@ -187,12 +259,14 @@ class InformEmitter(Emitter):
             problems.append(EmitError(f"{where}: a program cannot start with a circular motion"))
         speed_mm_s = m_to_mm(motion.speed_m_s)
         # fail closed: a speed the job cannot write must not be raised to the smallest one it can
-        if not speed_mm_s >= V_MIN_MM_S - 1e-9:
+        if not self.speed_value(motion.speed_m_s) >= V_MIN - 1e-9:
             src = motion.source
-            problems.append(EmitError(f"TCP speed {speed_mm_s:g} mm/s is below the {V_MIN_MM_S} mm/s that INFORM's "
+            unit = self.speed_unit
+            least = V_MIN / SPEED_UNITS[unit]
+            problems.append(EmitError(f"TCP speed {speed_mm_s:g} mm/s is below the {V_MIN} {unit} that INFORM's "
                                       "V= can write", file=src.file if src else None,
                                       layer=src.layer if src else None, line=src.line if src else None,
-                                      hint="use a speed of at least 0.1 mm/s in the WELD label"))
+                                      hint=f"use a speed of at least {least:.3g} mm/s in the WELD label"))
         return problems
 
     def arc_problems(self, step) -> list[EmitError]:
@@ -223,7 +297,9 @@ class InformEmitter(Emitter):
         angles = yaskawa_angles_deg(np.asarray(target.pose)[:3, :3])
         return ",".join([text.fixed(v, 3) for v in xyz] + [text.fixed(v, 4) for v in angles])
 
-    def pl(self, zone_m: float) -> int:
+    def pl(self, zone_m: float, weld: bool = False) -> int:
+        """The position level of a zone: the widest level not wider than it (the corner is cut no
+        more than asked); on a weld at least PL=1, as a zone > 0 asks for no stop with the arc on."""
         zone_mm = m_to_mm(zone_m)
         if zone_mm <= 0:
             return 0
@@ -232,7 +308,7 @@ class InformEmitter(Emitter):
         for n, distance in enumerate(table, start=1):
             if distance <= zone_mm + 1e-9:
                 level = n
-        return level
+        return max(level, 1) if weld else level
 
     def vj_percent(self, motion: Motion) -> float | None:
         fraction = motion.joint_speed_fraction
@@ -243,8 +319,24 @@ class InformEmitter(Emitter):
     def vj(self, motion: Motion) -> str:
         return text.fixed(min(max(self.vj_percent(motion), VJ_RANGE[0]), VJ_RANGE[1]), 2)
 
+    @property
+    def speed_unit(self) -> str:
+        return self.setting("speed_unit", DEFAULT_SPEED_UNIT)
+
+    def speed_value(self, speed_m_s: float) -> float:
+        """A TCP speed in the job's V= unit (exact factor; printed with one decimal)."""
+        return m_to_mm(speed_m_s) * SPEED_UNITS[self.speed_unit]
+
     def v(self, motion: Motion) -> str:
-        return text.fixed(m_to_mm(motion.speed_m_s), 1)
+        return text.fixed(self.speed_value(motion.speed_m_s), 1)
+
+    def header_comments(self):
+        # INFORM names no work object or tool: say which user frame and tool number hold the cell's
+        # [wobj] name and torch, so the operator can check them on the pendant
+        lines = super().header_comments()
+        return [f"work object {self.cell.wobj_name} (drawing origin) = user frame {self.user_frame()}; "
+                f"tool {self.cell.tool.name} = tool {int(self.cell.tool_number)}"
+                if line.startswith("work object:") else line for line in lines]
 
     # ---------------------------------------------------------------- instructions
 
@@ -273,20 +365,31 @@ class InformEmitter(Emitter):
         return self.joint_motion(motion, move)
 
     def joint_motion(self, motion, move):
-        return [f"MOVJ {self.point(motion.target).name} VJ={self.vj(motion)} PL={self.pl(move.zone_m)}"]
+        (point,) = self.step_points[id(move)]
+        return [f"MOVJ {point} VJ={self.vj(motion)} PL={self.pl(move.zone_m)}"]
 
     def linear_motion(self, motion, move):
-        return [f"MOVL {self.point(motion.target).name} V={self.v(motion)} PL={self.pl(move.zone_m)}"]
+        (point,) = self.step_points[id(move)]
+        return [f"MOVL {point} V={self.v(motion)} PL={self.pl(move.zone_m, motion.arc_on)}"]
+
+    @staticmethod
+    def passing_level(motion) -> int:
+        """PL of the points a step passes on its way (arc start, circle point, junction): 1 on a weld,
+        so the arc burns on without a stop there; 0 (a stop, harmless) with the arc off."""
+        return 1 if motion.arc_on else 0
 
     def circular_motion(self, motion, move):
         """MOVC needs three consecutive points: arc start (where the robot is), circle point, end."""
         speed = self.v(motion)
-        return [f"MOVC {self.point(move.start).name} V={speed} PL=0",
-                f"MOVC {self.point(motion.via).name} V={speed} PL=0",
-                f"MOVC {self.point(motion.target).name} V={speed} PL={self.pl(move.zone_m)}"]
+        passing = self.passing_level(motion)
+        start, via, end = self.step_points[id(move)]
+        return [f"MOVC {start} V={speed} PL={passing}",
+                f"MOVC {via} V={speed} PL={passing}",
+                f"MOVC {end} V={speed} PL={self.pl(move.zone_m, motion.arc_on)}"]
 
     def step_junction(self, step: Junction) -> list[str]:
-        return [f"MOVL {self.point(step.at).name} V={self.v(step.motion)} PL=0"]
+        (point,) = self.step_points[id(step)]
+        return [f"MOVL {point} V={self.v(step.motion)} PL={self.passing_level(step.motion)}"]
 
     def arc_tags(self, values) -> str:
         return f"AC={int(round(values.current_a))} AV={text.fixed(values.voltage_v, 1)}"
@@ -305,16 +408,27 @@ class InformEmitter(Emitter):
     # ---------------------------------------------------------------- layout
 
     def render(self):
-        lines = ["/JOB", f"//NAME {self.program_name}", "//POS",
-                 f"///NPOS {len(self.points)},0,0,0,0,0",
-                 f"///USER {self.user_frame()}", f"///TOOL {int(self.cell.tool_number)}",
-                 "///POSTYPE USER", "///RECTAN"]
-        last_rconf = None
+        lines = ["/JOB", f"//NAME {self.program_name}", "//POS", f"///NPOS {len(self.points)},0,0,0,0,0"]
+        # positions in order; a run of pulse positions under ///POSTYPE PULSE + ///PULSE, a run of XYZ
+        # positions under the user frame's ///POSTYPE USER + ///RECTAN with their ///RCONF (the two
+        # kinds switch within one job as in the controller-written job [RDK] quotes)
+        kind = last_rconf = None
         for point, rconf in zip(self.points, self.rconfs):
+            if point.joint:
+                if kind != "pulse":
+                    lines += [f"///TOOL {int(self.cell.tool_number)}", "///POSTYPE PULSE", "///PULSE"]
+                    kind = "pulse"
+                lines.append(f"{point.name}=" + ",".join(str(v) for v in self.pulses(point.target)))
+                continue
+            if kind != "user":
+                lines += [f"///USER {self.user_frame()}", f"///TOOL {int(self.cell.tool_number)}",
+                          "///POSTYPE USER", "///RECTAN"]
+                kind, last_rconf = "user", None
             if rconf != last_rconf:
                 lines.append("///RCONF " + ",".join(str(v) for v in rconf))
                 last_rconf = rconf
             lines.append(f"{point.name}={self.position(point.target)}")
+        relative = any(not point.joint for point in self.points)
         date = source_date()
         job_comment = self.safe_comment(("SIMULATION " if self.simulate else "") + self.planned.name,
                                         max_length=COMMENT_LENGTH)
@@ -324,7 +438,14 @@ class InformEmitter(Emitter):
         # C positions in XYZ of a user frame make a relative job ([CAM], [RDK] with its relative-job
         # switch): attribute RJ and the frame the positions are relative to. The controller needs
         # Yaskawa's relative job function for it (an option on some NX100 systems).
-        lines += ["///ATTR SC,RW,RJ", f"////FRAME USER {self.user_frame()}", "///GROUP1 RB1", "NOP"]
+        # A standard job (pulse positions only) is neither: ///ATTR SC,RW as [RDK] writes it without RJ.
+        if relative:
+            lines += ["///ATTR SC,RW,RJ", f"////FRAME USER {self.user_frame()}"]
+        else:
+            lines += ["///ATTR SC,RW"]
+        lines += ["///GROUP1 RB1", "NOP"]
+        # first: the unit every V= of this job is written in, which the controller must be set to
+        lines.append(f"'V= unit: {self.speed_unit} (check pendant)")
         for line in self.header_comments():
             lines += self.comment_lines(line)
         lines += self.body()

@@ -59,6 +59,47 @@ class ArcMove(MotionStep):
     weld: WeldValues
 
 
+@dataclass(frozen=True)
+class SpeedOverride(Step):
+    """`VelSet percent`: the share of the programmed speed the following moves run at."""
+
+    percent: float
+
+
+# VelSet's Max argument: the TCP speed it caps at, written as the 5000 mm/s of the predefined
+# speeddata v5000 so that it caps nothing this program asks for (RAPID Instructions, "VelSet")
+VELSET_MAX_MM_S = 5000
+
+
+def override_joint_speed(emitter: RapidEmitter, steps: list[Step]) -> list[Step]:
+    """`VelSet` to the joint-speed share around every joint move that the plan timed below 100 %.
+
+    The planner times joint moves at `joint_move_speed_ratio` of the joint speed limits; a MoveJ
+    with its speeddata alone runs as fast as the controller likes (up to the limits). The override
+    scales the speed of every axis of the move by the share, whatever the controller would have
+    done at 100 %, so no axis exceeds the planned share of its limit. Back to 100 % before the next
+    move that is not a joint move (the welds run at their own speed) and at the end.
+    """
+    out: list[Step] = []
+    current = 100.0
+    for step in steps:
+        if isinstance(step, MotionStep):
+            joint = isinstance(step, Move) and step.motion.kind in (MotionKind.JOINT, MotionKind.ABS_JOINT)
+            wanted = 100.0
+            if joint:
+                fraction = step.motion.joint_speed_fraction
+                if fraction is None:
+                    fraction = emitter.cell.settings.joint_move_speed_ratio
+                wanted = min(100.0, 100.0 * float(fraction))
+            if abs(wanted - current) > 1e-9:
+                out.append(SpeedOverride(wanted))
+                current = wanted
+        out.append(step)
+    if current != 100.0:
+        out.append(SpeedOverride(100.0))
+    return out
+
+
 def _last(steps: list[Step], kind: type) -> int | None:
     return next((n for n in range(len(steps) - 1, -1, -1) if type(steps[n]) is kind), None)
 
@@ -112,10 +153,18 @@ class RapidEmitter(Emitter):
     encoding = "latin-1"  # RAPID text is ISO-8859-1
     max_identifier = 32
     reserved_words = RESERVED
+    # the program is PROC <name> in MODULE MOD_<name> (the module and its routine never share a
+    # name, as RoboDK's ABB posts write them), so a name keeps 4 characters for MOD_
+    name_rules = text.NameRules(32 - len("MOD_"), reserved=RESERVED, what="RAPID program name")
+    writes_main = True
     s4c = False
 
-    LOWERINGS = Emitter.LOWERINGS + (carry_the_arc,)
-    STEPS = {**Emitter.STEPS, ArcMove: "step_arc_move"}
+    @property
+    def module_name(self) -> str:
+        return "MOD_" + self.program_name
+
+    LOWERINGS = Emitter.LOWERINGS + (carry_the_arc, override_joint_speed)
+    STEPS = {**Emitter.STEPS, ArcMove: "step_arc_move", SpeedOverride: "step_speed_override"}
 
     @property
     def flavour(self) -> str:
@@ -132,6 +181,7 @@ class RapidEmitter(Emitter):
         return self.names.take("jHome" if joint else f"p{index}", prefix="p")
 
     def prepare(self):
+        self.names.reserve(self.module_name)
         self.tool_name = self.names.take(self.cell.tool.name or "tool", prefix="t")
         self.wobj_name = self.names.take(self.cell.wobj_name or "wobj_part", prefix="w")
         self.speeds: dict[str, str] = {}  # printed mm/s -> name
@@ -152,6 +202,8 @@ class RapidEmitter(Emitter):
         if self.flavour not in ("io", "arcware"):
             problems.append(EmitError(f"arc flavour {self.flavour!r} is not known to target {self.name}",
                                       hint='set [arc] flavour = "io" or "arcware" in the cell file'))
+        if self.arcware:
+            problems += self.arcware_problems()
         if self.flavour == "io" and not self.simulate and self.burns_the_arc():
             for what in IO_SIGNALS:
                 value = getattr(self.cell.arc, what)
@@ -161,6 +213,25 @@ class RapidEmitter(Emitter):
                     problems.append(EmitError(
                         f"cell {what} {value!r} is not a RAPID signal name (a letter, then letters, digits, _; "
                         f"at most {self.max_identifier} characters)", hint="fix [arc] in the cell file"))
+        return problems
+
+    def arcware_problems(self) -> list[EmitError]:
+        """What Arcware data cannot be written without: a wire feed and a schedule number for every weld."""
+        problems = []
+        said = set()
+        for index, motion in enumerate(self.motions):
+            if not motion.arc_on or motion.label.wire_feed_m_min is not None or motion.label.text in said:
+                continue
+            said.add(motion.label.text)  # once per label, at its first weld motion
+            src = motion.source
+            problems.append(EmitError(
+                f"{self.where(motion, index)}: Arcware's arcdata needs a wire feed, the WELD label "
+                "gives none (a job-mode or synergic power source reads 0 as no wire)",
+                file=src.file if src else None,
+                hint="give the wire feed in m/min in the label (WELD <type> <A> <V> <wire> <speed> <zone>)"))
+        if self.welds and int(self.cell.arc.schedule_base) < 1:
+            problems.append(EmitError("[arc] schedule_base 0 would make Arcware's first sched 0 (no power-source job)",
+                                      hint="set [arc] schedule_base to the first job / program number, 1 or more"))
         return problems
 
     def speed_name(self, speed_m_s: float) -> str:
@@ -243,6 +314,10 @@ class RapidEmitter(Emitter):
     def circular_motion(self, motion, move):
         return self.move("MoveC", motion, move, self.point(motion.via).name, self.point(motion.target).name)
 
+    def step_speed_override(self, step: SpeedOverride) -> list[str]:
+        note = "joint moves at the planned share of the joint speeds" if step.percent < 100 else "programmed speeds"
+        return [self.comment(note), f"{INDENT * 2}VelSet {text.trimmed(step.percent, 2)}, {VELSET_MAX_MM_S};"]
+
     # ---------------------------------------------------------------- arc, I/O flavour (the book's weld_on / weld_off)
 
     def arc_on(self, motion, values):
@@ -296,11 +371,18 @@ class RapidEmitter(Emitter):
                           self.zone_name(step.zone_m), self.tool_args()])
         return [f"{INDENT * 2}Arc{'C' if circular else 'L'}{step.phase.value} {args};"]
 
-    @staticmethod
-    def arcdata(values: WeldValues) -> str:
-        """[sched, mode, voltage, wirefeed, control, current, voltage2, wirefeed2, control2] (RobotWare Arc)."""
+    def schedule(self, values: WeldValues) -> int:
+        """The power source's job / program number of these weld values: the cell's [arc] schedule_base
+        for the first distinct values, then one up for each next (as the ARLA schedules)."""
+        return int(self.cell.arc.schedule_base) + list(self.welds).index(values)
+
+    def arcdata(self, values: WeldValues) -> str:
+        """[sched, mode, voltage, wirefeed, control, current, voltage2, wirefeed2, control2] (RobotWare Arc).
+
+        sched is the power source's job or synergic program, never 0 (no job); the wire feed is the
+        label's (a missing one is refused in `problems`: a synergic source reads it as its set value)."""
         wire = 0.0 if values.wire_feed_m_min is None else values.wire_feed_m_min
-        return (f"[0,0,{text.trimmed(values.voltage_v, 2)},{text.trimmed(wire, 2)},0,"
+        return (f"[{self.schedule(values)},0,{text.trimmed(values.voltage_v, 2)},{text.trimmed(wire, 2)},0,"
                 f"{text.trimmed(values.current_a, 1)},0,0,0]")
 
     def arcware_data(self) -> list[str]:
@@ -368,17 +450,29 @@ class RapidEmitter(Emitter):
         lines = []
         if self.s4c:
             lines += ["%%%", "  VERSION:1", "  LANGUAGE:ENGLISH", "%%%", ""]
-        lines.append(f"MODULE {self.program_name}")
+        lines.append(f"MODULE {self.module_name}")
         lines += [self.decl_comment(c) for c in self.header_comments()]
         lines += self.declarations()
-        lines += ["", f"{INDENT}PROC main()"]
+        # the program is a procedure of its own name: a task already has its main (REFERENCE.md section 8)
+        lines += ["", f"{INDENT}PROC {self.program_name}()"]
         # the operator sees what runs: the drawing's name as a string (quotes and backslashes doubled)
         title = ("SIMULATION, arc off: " if self.simulate else "cad2robot: ") + self.planned.name
         lines.append(f"{INDENT * 2}TPWrite {text.rapid_string(title)};")
         lines += [f"{INDENT * 2}ConfJ \\On;", f"{INDENT * 2}ConfL \\On;"]
+        io_arc = self.flavour == "io" and not self.simulate and self.burns_the_arc()
+        if io_arc:
+            # a run stopped with the arc on (fault, stop, PP moved) must not start with it still on
+            lines += [self.comment("arc output off before the first motion"), f"{INDENT * 2}weld_off;"]
         lines += self.body()
+        if io_arc:
+            # any error (the arc not established within 2 s, a move that fails) puts the arc out, then
+            # stops the program as it would have without the handler
+            lines += [f"{INDENT}ERROR", self.comment("the arc goes out before the error stops the program"),
+                      f"{INDENT * 2}weld_off;", f"{INDENT * 2}RAISE;"]
         lines.append(f"{INDENT}ENDPROC")
-        if self.flavour == "io" and not self.simulate and self.burns_the_arc():
+        if self.main:
+            lines += ["", f"{INDENT}PROC main()", f"{INDENT * 2}{self.program_name};", f"{INDENT}ENDPROC"]
+        if io_arc:
             lines += [""] + self.weld_procedures()
         lines.append("ENDMODULE")
         return lines
@@ -387,9 +481,19 @@ class RapidEmitter(Emitter):
 class RapidS4CEmitter(RapidEmitter):
     """S4C+ RAPID program (`.prg`): `%%%` header, identifiers kept to 16 characters."""
 
+    def arcware_problems(self):
+        # S4C+ Arcware (RobotWare 3/4) is ArcL\On / ArcL / ArcL\Off with seamdata / welddata of its
+        # own layout (REFERENCE.md section 8), which no manual here gives: refused, not guessed
+        return [EmitError("Arcware on the S4C+ (RobotWare 3/4: ArcL\\On, ArcL, ArcL\\Off with its own seamdata and "
+                          "welddata) is not written: its data layout is not known here, and the IRC5 instructions "
+                          "(ArcLStart, ArcLEnd) do not load on an S4C+",
+                          hint='set [arc] flavour = "io" (weld_on / weld_off on the cell\'s I/O), or write for an '
+                               'IRC5 with --target rapid')]
+
     name = "rapid-s4c"
     controllers = ("S4C",)  # S4C and S4C+
     description = "ABB S4C+ RAPID"
     file_suffix = ".prg"
     max_identifier = 16
+    name_rules = text.NameRules(16 - len("MOD_"), reserved=RESERVED, what="S4C+ RAPID program name")
     s4c = True

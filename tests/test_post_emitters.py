@@ -133,8 +133,10 @@ def test_output_is_deterministic(programs, robot, target, monkeypatch):
 @pytest.mark.parametrize("flavour", ["io", "arcware"])
 @pytest.mark.parametrize("target", ["rapid", "rapid-s4c"])
 def test_rapid_passes_rapidchecker(programs, target, flavour):
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour=flavour))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour=flavour)))
     for simulate in (False, True):
+        if target == "rapid-s4c" and flavour == "arcware" and not simulate:
+            continue  # S4C+ Arcware is refused (tests/test_post_rapid.py)
         assert rapid_errors(emit(planned, target, simulate), s4c=target == "rapid-s4c") == []
 
 
@@ -185,24 +187,30 @@ def test_rapid_s4c_header_and_short_identifiers():
     data = emit(planned, "rapid-s4c")
     text = data.decode("latin-1")
     assert text.startswith("%%%\n  VERSION:1\n  LANGUAGE:ENGLISH\n%%%\n")
-    name = text.split("MODULE ", 1)[1].split("\n", 1)[0]
-    assert name == "a_really_long_pr" and len(name) == 16
+    module = text.split("MODULE ", 1)[1].split("\n", 1)[0]
+    # MOD_ + 9 characters of the name + a 3-character tag of the whole name: 16 characters
+    assert re.fullmatch(r"MOD_a_really_[0-9a-z]{3}", module) and len(module) == 16
+    program = module[len("MOD_"):]
+    assert f"  PROC {program}()\n" in text
     files = registry.get_target("rapid-s4c").emit(planned)
-    assert list(files) == ["a_really_long_pr.prg"]
+    assert list(files) == [f"{program}.prg"]
     long_ids = registry.get_target("rapid").emit(planned)
-    assert list(long_ids) == ["a_really_long_program_name_from.mod"]  # 32 characters, `_` not left at the end
+    (irc5,) = long_ids
+    assert re.fullmatch(r"a_really_long_program_nam[0-9a-z]{3}\.mod", irc5)  # 28 + MOD_: 32 characters
 
 
 def test_rapid_arcware_carries_the_arc_in_the_motion():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     text = emit(planned, "rapid").decode("latin-1")
-    body = [line.strip().split()[0] for line in text.split("PROC main()")[1].splitlines()
+    body = [line.strip().split()[0] for line in text.split("PROC book_weld()")[1].splitlines()
             if line.strip() and not line.strip().startswith("!")]
+    body = [word for word in body if word != "VelSet"]  # the joint-speed share: tests/test_post_rapid.py
     assert body[:10] == ["TPWrite", "ConfJ", "ConfL", "MoveAbsJ", "MoveJ", "ArcLStart", "ArcL", "ArcCEnd", "MoveL", "MoveAbsJ"]
     # RobotWare 6 Arc layouts: welddata [weld_speed, org_weld_speed, main_arc, org_arc], arcdata
     # [sched, mode, voltage, wirefeed, control, current, ...]; seamdata 12 numbers and 4 arcdata
-    assert "PERS welddata weld1:=[10,0,[0,0,21.3,0,0,150,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
-    assert "PERS welddata weld2:=[8,0,[0,0,22,6.5,0,160,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
+    # sched from the cell's schedule_base (1) up, the wire feed as labelled (7 m/min given to the first weld)
+    assert "PERS welddata weld1:=[10,0,[1,0,21.3,7,0,150,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
+    assert "PERS welddata weld2:=[8,0,[2,0,22,6.5,0,160,0,0,0],[0,0,0,0,0,0,0,0,0]];" in text
     seam = re.search(r"PERS seamdata seam1:=\[(.*)\];", text).group(1)
     assert seam.count("[") == 4 and len(re.sub(r"\[[^]]*\]", "A", seam).split(",")) == 16
     assert text.count("PERS welddata") == 2  # two distinct weld values
@@ -217,7 +225,7 @@ def test_rapid_arcware_on_a_planned_arc_seam(monkeypatch):
     monkeypatch.chdir(ug.REPO)
     planned = ug.planned("tilted_arc_seam", "irb1400")
     cell = dataclasses.replace(planned.cell, arc=ArcControl(flavour="arcware"))
-    data = emit(dataclasses.replace(planned, cell=cell), "rapid")
+    data = emit(fx.with_wire_feed(dataclasses.replace(planned, cell=cell)), "rapid")
     assert rapid_errors(data) == []
     assert_matches_plan(planned, "rapid", data)
     instructions = [l.split()[0] for l in data.decode("latin-1").splitlines() if l.strip().startswith("Arc")]
@@ -240,7 +248,7 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
     text = data.decode("ascii")
     assert "\r\n" in text and "\n" not in text.replace("\r\n", "")
     lines = text.split("\r\n")
-    assert lines[:8] == ["/JOB", "//NAME BOOK_WEL", "//POS", "///NPOS 7,0,0,0,0,0", "///USER 1", "///TOOL 1",
+    assert lines[:8] == ["/JOB", "//NAME " + fx.file_name("inform")[:-4], "//POS", "///NPOS 9,0,0,0,0,0", "///USER 1", "///TOOL 1",
                          "///POSTYPE USER", "///RECTAN"]
     assert "///DATE 1970/01/01 00:00" in lines
     # Cartesian C positions in user frame 1: a relative job framed in that user frame
@@ -255,14 +263,14 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
         "ARCON AC=150 AV=21.3",
         "MOVL C00003 V=10.0 PL=0",
         "ARCSET AC=160 AV=22.0",
-        "MOVC C00003 V=8.0 PL=0", "MOVC C00004 V=8.0 PL=0", "MOVC C00005 V=8.0 PL=0",
+        "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=1", "MOVC C00006 V=8.0 PL=0",  # passed with the arc on
         "ARCOF",
-        "MOVL C00006 V=100.0 PL=3",  # 50 mm zone: PL3
-        "MOVJ C00000 VJ=50.00 PL=0",
+        "MOVL C00007 V=100.0 PL=3",  # 50 mm zone: PL3
+        "MOVJ C00008 VJ=50.00 PL=0",  # home again: its own variable, as every step
     ]
     # RCONF is written again where the configuration changes (axis 4 beyond 90 deg: no flip)
     rconf = [l for l in lines if l.startswith("///RCONF")]
-    assert rconf == ["///RCONF 0,0,0,0,0,0,0,0", "///RCONF 1,0,0,0,0,0,0,0"]
+    assert rconf == ["///RCONF 0,0,0,0,0,0,0,0", "///RCONF 1,0,0,0,0,0,0,0", "///RCONF 0,0,0,0,0,0,0,0"]
     assert all(len(l) <= 33 for l in lines if l.startswith("'"))
 
 
@@ -292,11 +300,15 @@ def test_jbi_separates_two_arcs_in_a_row_with_a_linear_step_at_the_junction():
     data = emit(dataclasses.replace(planned, motions=tuple(motions)), "inform")
     assert jbi_check.check(data) == []
     moves = [l for l in data.decode("ascii").split("\r\n") if l.startswith(("MOVL", "MOVC"))]
-    at = moves.index("MOVC C00005 V=8.0 PL=0")  # end of the first arc
-    assert moves[at + 1:at + 5] == ["MOVL C00005 V=8.0 PL=0", "MOVC C00005 V=8.0 PL=0",
-                                    "MOVC C00004 V=8.0 PL=0", "MOVC C00003 V=8.0 PL=0"]
+    at = moves.index("MOVC C00006 V=8.0 PL=0")  # end of the first arc
+    assert moves[at + 1:at + 5] == ["MOVL C00007 V=8.0 PL=1", "MOVC C00008 V=8.0 PL=1",
+                                    "MOVC C00009 V=8.0 PL=1", "MOVC C00010 V=8.0 PL=0"]
+    job, _ = jbi_check.parse(data)
+    # the junction step and the second arc's start are the first arc's end, the second arc goes back
+    assert job.positions[7] == job.positions[8] == job.positions[6]
+    assert job.positions[9] == job.positions[5] and job.positions[10] == job.positions[3]
     # the checker refuses the two runs written back to back
-    joined = data.decode("ascii").replace("MOVL C00005 V=8.0 PL=0\r\n", "", 1).encode("ascii")
+    joined = data.decode("ascii").replace("MOVL C00007 V=8.0 PL=1\r\n", "", 1).encode("ascii")
     assert any("separate the arcs" in e for e in jbi_check.check(joined))
 
 
@@ -396,11 +408,12 @@ def test_arla_checker_rejects_broken_programs(programs, broken, message):
 
 
 @pytest.mark.parametrize("broken,message", [
-    (lambda t: t.replace("///NPOS 7,", "///NPOS 8,"), "NPOS says 8"),
+    (lambda t: t.replace("///NPOS 9,", "///NPOS 8,"), "NPOS says 8"),
+    (lambda t: t.replace("MOVJ C00008", "MOVJ C00000"), "C00000 is used by more than one step"),
     (lambda t: t.replace("\r\n", "\n"), "CRLF"),
     (lambda t: t.replace("MOVL C00002", "MOVL C00042"), "C00042 is not defined"),
     (lambda t: t.replace("C00003=", "C00009=", 1), "out of order"),
-    (lambda t: t.replace("MOVC C00004 V=8.0 PL=0\r\n", ""), "threes"),
+    (lambda t: t.replace("MOVC C00004 V=8.0 PL=1\r\n", ""), "threes"),
     (lambda t: t.replace("ARCOF\r\n", ""), "still on"),
     (lambda t: t.replace("AC=150", "AC=1500"), "ARCON"),
     (lambda t: t.replace("VJ=50.00", "VJ=50"), "unknown instruction"),
@@ -475,6 +488,11 @@ def test_random_programs_read_back_as_planned_on_every_target(data):
                               via=random_target() if kind is MotionKind.CIRCULAR else None,
                               joint_speed_fraction=data.draw(st.floats(0.01, 1.0))))
     motions.append(base.motions[-1])
+    # a zone is at most the moves on either side of its point (wider ones are refused: test_post_inform)
+    at = [m_to_mm(np.asarray(m.target.pose)[:3, 3]) for m in motions]
+    for i in range(1, len(motions) - 1):
+        room = min(np.linalg.norm(at[i] - at[i - 1]), np.linalg.norm(at[i + 1] - at[i])) / 1000.0
+        motions[i] = dataclasses.replace(motions[i], zone_m=min(motions[i].zone_m, 0.5 * room))
     planned = dataclasses.replace(base, motions=tuple(motions))
     for simulate in (False, True):
         assert_matches_plan(planned, target, emit(planned, target, simulate), simulate=simulate)
@@ -488,6 +506,8 @@ def step_names(emitter) -> list[str]:
     out = []
     for step in emitter.steps:
         name = type(step).__name__
+        if name == "SpeedOverride":  # RAPID's joint-speed share (tests/test_post_rapid.py)
+            continue
         if hasattr(step, "index"):
             name += f"[{step.index + 1}]"
         if hasattr(step, "phase"):
@@ -522,20 +542,21 @@ def test_a_simulation_lowers_the_arc_steps_to_notes(programs):
 
 
 def test_arcware_folds_the_arc_into_the_moves():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     emitter = registry.get_target("rapid")(planned)
     assert step_names(emitter) == [
         "Provenance[1]", "Move[1]", "Provenance[2]", "Move[2]", "Provenance[3]", "ArcMove[3]:START",
         "Provenance[4]", "ArcMove[4]:ALONG", "Provenance[5]", "ArcMove[5]:END", "Provenance[6]", "Move[6]",
         "Provenance[7]", "Move[7]"]
-    start = emitter.steps[5]
+    (start,) = [step for step in emitter.steps if getattr(step, "phase", None) is not None
+                and step.phase.name == "START"]
     assert start.weld == emitter.weld_values(planned.motions[3])  # lit with the first weld values
     # the same program simulated keeps plain moves: Arcware lights the arc by moving
     assert "ArcMove" not in " ".join(step_names(registry.get_target("rapid")(planned, simulate=True)))
 
 
 def test_arcware_after_a_joint_move_starts_the_arc_where_that_move_ends():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     motions = list(planned.motions)
     motions[2] = dataclasses.replace(motions[2], kind=MotionKind.JOINT, joint_speed_fraction=0.3)
     planned = dataclasses.replace(planned, motions=tuple(motions))
@@ -544,7 +565,8 @@ def test_arcware_after_a_joint_move_starts_the_arc_where_that_move_ends():
     at = names.index("Provenance[3]")
     assert names[at:at + 5] == ["Provenance[3]", "Move[3]", "Note", "ArcMove[3]:START", "Provenance[4]"]
     text = emit(planned, "rapid").decode("latin-1")
-    lines = [line.strip() for line in text.splitlines()]
+    lines = [line.strip() for line in text.splitlines()
+             if not line.strip().startswith(("VelSet", "! programmed speeds", "! joint moves at"))]
     at = lines.index("MoveJ p2, sp100, fine, torch\\WObj:=wobjPart;")
     assert lines[at + 1:at + 3] == ["! arc start at the point just reached",
                                     "ArcLStart p2, sp100, seam1, weld1, fine, torch\\WObj:=wobjPart;"]
@@ -584,8 +606,9 @@ def test_lowerings_are_pure_and_a_language_can_add_its_own(programs, monkeypatch
         LOWERINGS = InformEmitter.LOWERINGS + (without_provenance,)
 
     monkeypatch.setenv("SOURCE_DATE_EPOCH", "0")
-    full = InformEmitter.emit(planned)["BOOK_WEL.JBI"].decode("ascii").split("\r\n")
-    terse = Terse.emit(planned)["BOOK_WEL.JBI"].decode("ascii").split("\r\n")
+    (job,) = InformEmitter.emit(planned)
+    full = InformEmitter.emit(planned)[job].decode("ascii").split("\r\n")
+    terse = Terse.emit(planned)[job].decode("ascii").split("\r\n")
     comments = [line for step in emitter.steps if isinstance(step, Provenance) for line in emitter.step_provenance(step)]
     assert len(terse) == len(full) - len(comments) and len(comments) >= len(planned.motions)
     kept = []
@@ -658,7 +681,7 @@ def test_broken_motions_are_all_reported_and_nothing_else_is_tried(programs):
 
 
 def test_arcware_refuses_a_program_that_starts_with_the_arc_on():
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware"))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
     planned = dataclasses.replace(planned, motions=planned.motions[3:])
     with pytest.raises(EmitError, match=r"^motion 1 \(weld linear\).*: the program starts with the arc on") as caught:
         emit(planned, "rapid")

@@ -55,20 +55,22 @@ def read_rapid(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], dict]:
     for m in re.finditer(r"CONST jointtarget (\w+):=\[(.*)\];", text):
         points[m.group(1)] = ReadPoint(joints_deg=np.array(_floats(m.group(2))[0:6]))
     data_decl = {m.group(2): m.group(3) for m in re.finditer(r"CONST (speeddata|zonedata) (\w+):=\[(.*)\];", text)}
-    main = text[text.index("PROC main()"):]
+    # the program's procedure: the first PROC of the module (named after the program)
+    main = text[text.index("\n  PROC ") + 1:]
     main = main[:main.index("ENDPROC")]
+    main = main.split("\n  ERROR\n")[0]  # the error handler runs only on an error
     moves: list[Move] = []
     lit = False
     for line in main.splitlines():
         line = line.strip()
-        if not line or line.startswith("!"):
+        if not line or line.startswith("!") or line.startswith("PROC "):
             continue
         word = re.match(r"[A-Za-z_]\w*", line).group(0)
         if word == "weld_on":
             assert not lit, "weld_on while lit"
             lit = True
         elif word == "weld_off":
-            assert lit, "weld_off while off"
+            assert lit or not moves, "weld_off while off (other than the reset before the first motion)"
             lit = False
         elif word in RAPID_MOVES:
             args = [a.strip() for a in line[len(word):].rstrip(";").split(",")]
@@ -90,11 +92,16 @@ def yaskawa_rotation(rx, ry, rz) -> np.ndarray:
     return Rotation.from_euler("xyz", [rx, ry, rz], degrees=True).as_matrix()
 
 
-def read_jbi(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], jbi_check.Job]:
+def read_jbi(data: bytes, pulses_per_deg=None, zero_pulse=None) -> tuple[dict[str, ReadPoint], list[Move],
+                                                                         jbi_check.Job]:
+    """Pulse positions become joint angles with the cell's `pulses_per_deg` / `zero_pulse`."""
     job, errors = jbi_check.parse(data)
     assert not errors, errors
     points = {f"C{i:05d}": ReadPoint(np.array(v[:3]), yaskawa_rotation(*v[3:]), rconf)
               for i, (v, rconf) in job.positions.items()}
+    for i, counts in job.pulses.items():
+        assert pulses_per_deg is not None, "a pulse position needs the pulse data to be read"
+        points[f"C{i:05d}"] = ReadPoint(joints_deg=(np.array(counts) - np.array(zero_pulse)) / np.array(pulses_per_deg))
     moves: list[Move] = []
     lit = False
     pending: list[str] = []
@@ -106,8 +113,12 @@ def read_jbi(data: bytes) -> tuple[dict[str, ReadPoint], list[Move], jbi_check.J
             lit = False
         elif word in ("MOVJ", "MOVL"):
             point = line.split()[1]
-            if word == "MOVL" and moves and moves[-1].instruction == "MOVC" and moves[-1].points[-1] == point:
-                continue  # the zero-length step that separates two arcs: not a planned motion
+            def at(name):
+                index = int(name[1:])
+                return job.positions.get(index, job.pulses.get(index))
+
+            if word == "MOVL" and moves and moves[-1].instruction == "MOVC" and at(point) == at(moves[-1].points[-1]):
+                continue  # the zero-length step (at the arc's end) that separates two arcs: not a planned motion
             moves.append(Move(word, (point,), lit, line.split()[2], line.split()[-1]))
         elif word == "MOVC":
             pending.append(line.split()[1])
