@@ -190,9 +190,14 @@ def test_joint_velocity_and_acceleration_limits_hold_on_the_sampled_trajectory(a
     assert (np.abs(traj.qd) <= robot.velocity_limits * (1 + 1e-3)).all()
     assert (np.abs(traj.qdd) <= robot.acceleration_limits * (1 + 1e-3)).all()
     # an independent look: finite differences of the positions themselves
-    fd = np.abs(np.diff(traj.q, axis=0)) / np.diff(traj.t)[:, None]
-    assert (fd <= robot.velocity_limits * 1.01).all()
-    assert (np.abs(traj.q) <= np.abs(robot.joint_limits).max(axis=1)).all()
+    dt = np.diff(traj.t)
+    fd = np.diff(traj.q, axis=0) / dt[:, None]
+    assert (np.abs(fd) <= robot.velocity_limits * 1.001).all()
+    fdd = 2 * (fd[1:] - fd[:-1]) / (dt[1:] + dt[:-1])[:, None]
+    assert (np.abs(fdd) <= robot.acceleration_limits * 1.01).all()
+    # every axis inside its own range, lower and upper (axis 3 of the IRB 1400: -65 / +70 deg)
+    lo, hi = robot.joint_limits.T
+    assert (traj.q >= lo).all() and (traj.q <= hi).all()
 
 
 def test_motions_for_the_postprocessors(arc_plan):

@@ -12,18 +12,17 @@ from compiler.cell import load_cell
 from cad2robot.cli import main
 from compiler.planner import plan
 from importers import load
+from support.planned import ROBOTS, SAMPLE_NAMES, planned_sample
 
 SAMPLES = Path(__file__).resolve().parents[1] / "samples"
-NAMES = ["book_linear_weld", "box_frame_fillets", "tilted_arc_seam", "spline_seam", "insert_weld_groups"]
-PAIRS = [(r, n) for r in ("irb1400", "irb1500", "hp6", "irb140") for n in NAMES]
+PAIRS = [(r, n) for r in ROBOTS for n in SAMPLE_NAMES]
 
 
 @pytest.mark.parametrize("robot_name,name", PAIRS)
 def test_sample_plans_green_in_the_default_cell(robot_name, name):
-    cell = load_cell(robot_name=robot_name)
-    robot = cell.robot
-    program = load(SAMPLES / f"{name}.dxf")
-    planned = plan(program, cell)
+    """The report's own claims, checked against the trajectory it describes. The trajectory itself is
+    judged by independent oracles in test_sample_trajectories.py (speeds, limits, margins, zones)."""
+    program, cell, planned = planned_sample(robot_name, name)
     report = planned.report.to_dict()
     assert report["failures"] == []
     drawn = [s for s in report["segments"] if s["segment"] is not None]
@@ -32,9 +31,13 @@ def test_sample_plans_green_in_the_default_cell(robot_name, name):
     for seg in drawn:
         assert seg["min_wrist_margin_deg"] >= s.wrist_rad * 180 / 3.141592653589793 - 1e-9
         assert seg["max_joint_speed_ratio"] <= s.max_joint_speed_ratio + 1e-9
-    # weld time is the drawn weld length over the label speed, plus the short ramps at stops
-    weld = sum(seg.length_m / seg.label.speed_m_s for p in program.paths for seg in p.welds)
-    assert weld <= report["weld_time_s"] <= weld * 1.05 + 0.5
+    # weld time: the time the trajectory spends with the arc on (one 4 ms step per weld run either way)
+    traj = planned.trajectory
+    lit = np.array([planned.motions[m].arc_on for m in traj.motion])
+    arc_time = float(np.diff(traj.t)[lit[1:]].sum())
+    runs = int(np.count_nonzero(np.diff(lit.astype(int)) == 1))
+    assert report["weld_time_s"] == pytest.approx(arc_time, abs=2 * cell.settings.time_step_s * runs + 1e-6)
+    assert report["cycle_time_s"] == pytest.approx(traj.t[-1] - traj.t[0], abs=2 * cell.settings.time_step_s)
     assert report["cycle_time_s"] == pytest.approx(report["weld_time_s"] + report["air_time_s"], abs=1e-3)
     for move in report["joint_moves"]:
         assert move["duration_s"] <= move["quintic_s"] + 1e-3
@@ -86,10 +89,8 @@ def test_box_frame_fillet_torch_points_into_the_corner_from_the_faces():
     # path 1 welds along +x at y = 50 mm, z = 10 mm: the frame's wall (plane y = 50, above) meets
     # the base plate (z = 10, on the y < 50 side). Into the fillet: (0, 1, -1) / sqrt 2, then the
     # cell's 10 deg push tips it towards the travel direction +x.
-    cell = load_cell(robot_name="irb1400")
-    robot = cell.robot
+    _, cell, planned = planned_sample("irb1400", "box_frame_fillets")
     c, s = np.cos(np.radians(10.0)), np.sin(np.radians(10.0))
-    planned = plan(load(SAMPLES / "box_frame_fillets.dxf"), cell)
     weld = [m for m in planned.motions if m.arc_on and m.path_index == 0]
     assert weld
     for m in weld:
@@ -100,11 +101,8 @@ def test_box_frame_fillet_torch_points_into_the_corner_from_the_faces():
 def test_tcp_of_the_sampled_trajectory_stays_on_curved_seams(name):
     from scipy.spatial import cKDTree
 
-    cell = load_cell(robot_name="irb1400")
-
+    program, cell, planned = planned_sample("irb1400", name)
     robot = cell.robot
-    program = load(SAMPLES / f"{name}.dxf")
-    planned = plan(program, cell)
     traj = planned.trajectory
     tcp = (np.linalg.inv(cell.wobj) @ robot.fk(traj.q) @ cell.tool.tcp)[:, :3, 3]
     for k, segment in enumerate(program.paths[0].segments):
@@ -138,10 +136,8 @@ def test_progress_bar_only_on_a_terminal():
 
 
 def test_approach_and_escape_hold_the_torch_of_the_weld_they_lead_to():
-    cell = load_cell(robot_name="irb1400")
+    program, cell, planned = planned_sample("irb1400", "box_frame_fillets")
     robot = cell.robot
-    program = load(SAMPLES / "box_frame_fillets.dxf")
-    planned = plan(program, cell)
     traj = planned.trajectory
     R = (np.linalg.inv(cell.wobj) @ robot.fk(traj.q) @ cell.tool.tcp)[:, :3, :3]
     for pi, path in enumerate(program.paths):
@@ -157,11 +153,8 @@ def test_approach_and_escape_hold_the_torch_of_the_weld_they_lead_to():
 def test_spline_weld_is_linear_moves_through_points_on_the_curve_with_z1_between():
     from scipy.spatial import cKDTree
 
-    cell = load_cell(robot_name="irb1400")
-
+    program, cell, planned = planned_sample("irb1400", "spline_seam")
     robot = cell.robot
-    program = load(SAMPLES / "spline_seam.dxf")
-    planned = plan(program, cell)
     weld_seg = next(s for s in program.paths[0].segments if s.kind.value == "weld")
     weld = [m for m in planned.motions if m.arc_on]
     assert len(weld) > 5 and all(m.kind.value == "linear" for m in weld)
