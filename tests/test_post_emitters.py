@@ -76,7 +76,7 @@ def _strings_checked(line: str, n: int, errors: list[str]) -> str:
 
 
 def assert_matches_plan(planned: PlannedProgram, target: str, data: bytes, simulate: bool = False) -> None:
-    points, moves, _ = READERS[target](data)
+    points, moves, decl = READERS[target](data)
     assert len(moves) == len(planned.motions)
     robot = planned.robot
     for motion, move in zip(planned.motions, moves):
@@ -91,9 +91,38 @@ def assert_matches_plan(planned: PlannedProgram, target: str, data: bytes, simul
             assert np.allclose(point.position_mm, m_to_mm(planned_target.pose[:3, 3]), atol=0.5e-3 + 1e-9)
             # 7 quaternion decimals or 4 degree decimals: within 1e-6 rad either way
             assert np.allclose(point.rotation, planned_target.pose[:3, :3], atol=2e-6)
-            expected = yaskawa_rconf(robot, planned_target.q) if target == "inform" else \
-                abb_confdata(robot, planned_target.q)
+            # expected configuration from the independent oracle (tests/test_config_table.py checks it
+            # against hand-worked joint vectors), not from the compiler's own functions
+            from support import config_oracle
+
+            expected = config_oracle.rconf(robot, planned_target.q) if target == "inform" else \
+                config_oracle.confdata(robot, planned_target.q)
             assert tuple(point.config) == tuple(expected)
+    # zones: the plan's zone at each motion's end, fine where the arc is lit or put out after it and
+    # at the last motion (docs: the robot stops exactly where the arc switches)
+    for index, (motion, move) in enumerate(zip(planned.motions, moves)):
+        after = planned.motions[index + 1] if index + 1 < len(planned.motions) else None
+        zone_mm = 0.0 if after is None or after.arc_on != motion.arc_on else m_to_mm(motion.zone_m)
+        assert _zone_matches(planned, target, move.zone, decl, zone_mm), (index, motion.role, move.zone, zone_mm)
+
+
+def _zone_matches(planned: PlannedProgram, target: str, zone: str, decl, zone_mm: float) -> bool:
+    """Whether a program line's zone is the one asked for (mm, 0 = fine)."""
+    if target in ("rapid", "rapid-s4c"):
+        if zone == "fine":
+            return zone_mm == 0.0
+        if zone in decl:  # CONST zonedata name:=[finep, pzone_tcp, ...]
+            return abs(float(decl[zone].split(",")[1]) - zone_mm) <= 0.05
+        return bool(re.fullmatch(r"z\d+", zone)) and float(zone[1:]) == zone_mm  # predefined zN: N mm
+    if target == "arla":
+        return abs(float(zone) - zone_mm) <= 0.05
+    # INFORM: PL=0 is fine, else the largest level whose distance is not wider than the zone
+    from postprocessors.inform import DEFAULT_PL_MM
+
+    level = int(zone.removeprefix("PL="))
+    table = planned.cell.target_settings("inform").get("pl_mm", DEFAULT_PL_MM)
+    expected = 0 if zone_mm <= 0 else sum(1 for d in table if d <= zone_mm + 1e-9)
+    return level == expected
 
 
 @pytest.fixture(scope="module")
