@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 import re
 from pathlib import Path
@@ -15,9 +14,6 @@ from cad2robot.cli import main
 from support import SAMPLES
 from support.dxfwriter import DxfWriter
 
-needs_reader = pytest.mark.skipif(
-    importlib.util.find_spec("importers.dxf") is None, reason="the DXF reader importers/dxf is not built yet"
-)
 SEGMENT_KEYS = {"kind", "layer", "label", "primitive", "points_mm", "length_mm", "reversed", "source"}
 LABEL_KEYS = {"type", "current_a", "voltage_v", "wire_feed", "speed_mm_s", "zone_mm"}
 SOURCE_KEYS = {"file", "entity", "handle", "line", "block_path"}
@@ -37,7 +33,6 @@ def weld_only_glb(path, label="WELD 0 150.0 21.3 10 0"):
     return path
 
 
-@needs_reader
 def test_json_of_the_book_example(capsys):
     status, out, err = run(capsys, SAMPLES / "book_linear_weld.dxf", "--json")
     assert status == 0 and err == ""
@@ -73,7 +68,6 @@ def test_json_of_the_book_example(capsys):
     }
 
 
-@needs_reader
 def test_json_arcs_are_exact_rounded_and_stable(capsys):
     status, first, _ = run(capsys, SAMPLES / "tilted_arc_seam.dxf", "--json")
     _, second, _ = run(capsys, SAMPLES / "tilted_arc_seam.dxf", "--json")
@@ -90,7 +84,6 @@ def test_json_arcs_are_exact_rounded_and_stable(capsys):
     assert arc["points_mm"][0] == primitive["start_mm"] and arc["points_mm"][-1] == primitive["end_mm"]
 
 
-@needs_reader
 def test_table_of_the_box_frame(capsys):
     status, out, _ = run(capsys, SAMPLES / "box_frame_fillets.dxf")
     assert status == 0
@@ -131,7 +124,6 @@ def test_bad_input_exits_2_with_one_line(tmp_path, capsys, make, words):
         assert word in err
 
 
-@needs_reader
 @pytest.mark.parametrize(
     "layers, words",
     [
@@ -153,7 +145,6 @@ def test_bad_dxf_exits_2_naming_file_line_and_layer(tmp_path, capsys, layers, wo
         assert word in err
 
 
-@needs_reader
 def test_documented_example_matches_the_real_output(capsys, monkeypatch):
     monkeypatch.chdir(SAMPLES.parent)
     doc_text = (Path(__file__).resolve().parents[1] / "docs" / "ir.md").read_text(encoding="utf-8")

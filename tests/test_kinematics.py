@@ -395,9 +395,10 @@ def test_hp6_axis_directions_and_flange_frame():
     np.testing.assert_allclose(R_t[2, 1], -np.sin(small), atol=1e-12)  # about -x: y -> -z
 
 
-def test_agrees_with_py_opw_kinematics_when_installed(robot):
-    """Every in-limit solution of ours is found by the independent Rust OPW solver, and vice versa."""
-    opw_kin = pytest.importorskip("py_opw_kinematics", reason="optional: pip install py-opw-kinematics")
+def test_agrees_with_py_opw_kinematics(robot):
+    """Every in-limit solution of ours is found by the independent Rust OPW solver, and vice versa
+    (py-opw-kinematics is in the `test` extra)."""
+    import py_opw_kinematics as opw_kin
     from scipy.spatial.transform import RigidTransform
 
     g = robot.geometry

@@ -105,18 +105,10 @@ def handmade_plan(program=None, *, q5_dip_deg=None, dip_role=Role.WELD) -> Plann
 
 
 def real_plan():
-    """The book's sample planned by the real chain; skips while the planner is not there."""
-    try:
-        from compiler.planner import plan
-    except ImportError as error:
-        pytest.skip(f"the planner is not built yet ({error})")
-    from compiler.cell import load_cell
-    from importers import load
+    """The book's sample planned by the real chain (shared with the other tests of the samples)."""
+    from support.planned import planned_sample
 
-    cell = load_cell(robot_name="irb1400")
-
-    robot = cell.robot
-    return plan(load(str(BOOK)), cell)
+    return planned_sample("irb1400", "book_linear_weld")[2]
 
 
 @pytest.fixture(scope="module")
@@ -373,8 +365,6 @@ def test_tube_vertices_are_one_radius_from_each_piece():
 
 
 def test_margin_markers_where_a_margin_is_within_150_percent_of_its_threshold():
-    pytest.importorskip("compiler.margins", reason="compiler/margins.py is not built yet")
-
     bent = handmade_plan(q5_dip_deg=12.0)  # the wrist threshold of the default cell is 10 deg
     assert bent.cell.settings.wrist_rad == pytest.approx(np.radians(10.0))
     sc = preview.build_scene(bent)
@@ -568,7 +558,6 @@ def test_a_taken_port_is_a_preview_error():
 
 
 def test_cli_writes_the_page_of_the_book_sample(tmp_path, capsys):
-    pytest.importorskip("compiler.planner", reason="the planner is not built yet")
     from cad2robot.cli import main
 
     out = tmp_path / "book.html"
@@ -586,7 +575,6 @@ def test_cli_errors_are_one_line_with_exit_2(tmp_path, capsys):
 
 
 def test_cli_serves_until_ctrl_c(tmp_path):
-    pytest.importorskip("compiler.planner", reason="the planner is not built yet")
     import signal
     import sys
 
@@ -737,18 +725,9 @@ class Chromium:
 
 @pytest.fixture(scope="session")
 def chromium_exe():
-    """Debian's chromium; installed here with apt-get when missing and running as root."""
-    if not os.path.exists(CHROMIUM) and hasattr(os, "geteuid") and os.geteuid() == 0 and shutil.which("apt-get"):
-        env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-        try:
-            subprocess.run(["apt-get", "update", "-q"], env=env, timeout=600, capture_output=True, check=False)
-            subprocess.run(["apt-get", "install", "-y", "-q", "chromium"], env=env, timeout=1200,
-                           capture_output=True, check=False)
-        except (OSError, subprocess.TimeoutExpired):
-            pass
+    """Debian's chromium (.ci/run installs it before the tests when it can); the tests never install it."""
     if not os.path.exists(CHROMIUM):
-        pytest.skip(f"no Chromium at {CHROMIUM} and it could not be installed "
-                    "(run the tests as root with apt-get and a package mirror, or `apt-get install chromium`)")
+        pytest.skip(f"no Chromium at {CHROMIUM}: `apt-get install chromium` (as .ci/run does when run as root)")
     return CHROMIUM
 
 
@@ -759,14 +738,10 @@ def _image(png: bytes) -> np.ndarray:
 
 
 def _book_page(tmp_path) -> tuple[Path, str]:
-    """The static page of the book's sample: from the real chain when it is there, by hand otherwise."""
-    try:
-        planned, origin = real_plan(), "planner"
-    except pytest.skip.Exception:
-        planned, origin = handmade_plan(), "hand-made plan"
+    """The static page of the book's sample, planned by the real chain."""
     path = tmp_path / "book.html"
-    preview.write_html(planned, path)
-    return path, origin
+    preview.write_html(real_plan(), path)
+    return path, "planner"
 
 
 def _watch(chromium_exe, url):
