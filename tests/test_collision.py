@@ -65,12 +65,17 @@ def minimise_along(f, samples=41, iterations=48):
     dense = np.min(np.stack([f(t) for t in ts]), axis=0)
     lo = np.zeros_like(dense)
     hi = np.ones_like(dense)
+    m1, m2 = hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo)
+    f1, f2 = f(m1), f(m2)
     for _ in range(iterations):
-        m1 = hi - GOLDEN * (hi - lo)
-        m2 = lo + GOLDEN * (hi - lo)
-        left = f(m1) <= f(m2)
+        # the kept inner point is one of the next two (golden ratio): one new evaluation a round
+        left = f1 <= f2
         hi = np.where(left, m2, hi)
         lo = np.where(left, lo, m1)
+        new = np.where(left, hi - GOLDEN * (hi - lo), lo + GOLDEN * (hi - lo))
+        f_new = f(new)
+        m1, m2 = np.where(left, new, m2), np.where(left, m1, new)
+        f1, f2 = np.where(left, f_new, f2), np.where(left, f1, f_new)
     return np.minimum(dense, f(0.5 * (lo + hi)))
 
 
