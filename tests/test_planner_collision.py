@@ -155,10 +155,10 @@ max_mm = [300.0, 160.0, 60.0]
 
 
 def test_every_sample_plans_collision_free_on_the_table():
-    from support import SAMPLES
+    from support.planned import SAMPLE_NAMES, planned_sample
 
-    for sample in ("book_linear_weld", "box_frame_fillets", "insert_weld_groups", "spline_seam", "tilted_arc_seam"):
-        planned = cad2robot.plan(cad2robot.load(SAMPLES / f"{sample}.dxf"), cad2robot.load_cell("irb1400"))
+    for sample in SAMPLE_NAMES:
+        planned = planned_sample("irb1400", sample)[2]  # the default cell, shared with the other sample tests
         assert not torch_line_crossings(planned).any(), sample
         assert any(f.name == "table" for f in planned.cell.fixtures)
 
