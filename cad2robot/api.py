@@ -11,14 +11,27 @@ from pathlib import Path
 from cad2robot.core.files import write_atomically
 
 
-def load(path, **reader_options):
+def load(path, *, detect_seams: bool = False, label: str | None = None, cell=None, **reader_options):
     """Read a CAD file (DXF or mesh, chosen by its suffix) into a `WeldProgram`.
 
-    `reader_options` are the readers' own (`chord_tol_mm`, `join_tol_mm`) and `workpiece`, mesh files
-    added to the drawing's faces (the part, fixtures: checked for collision). Raises `InputError`.
+    `reader_options` are the readers' own (`chord_tol_mm`, `join_tol_mm`, `units` of a mesh that
+    carries none) and `workpiece`, mesh files added to the drawing's faces (the part, fixtures:
+    checked for collision). `detect_seams`: find the seams where the mesh's parts touch, welded with
+    `label` (default: the cell's `[seams] default_label`), with the `cell`'s `[seams]` limits
+    (docs/seams.md). Raises `InputError`.
     """
-    import importers
+    import dataclasses
 
+    import importers
+    from importers.errors import InputError
+    from importers.seams import SeamSettings
+
+    if detect_seams:
+        settings = cell.seams if cell is not None else SeamSettings()
+        reader_options["seams"] = dataclasses.replace(settings, label=label or settings.label)
+    elif label is not None:
+        raise InputError("--label names the label of detected seams, but --detect-seams is not given",
+                         file=str(path), hint="add --detect-seams, or leave --label out")
     return importers.load(path, **reader_options)
 
 
@@ -128,9 +141,9 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
     """
     from compiler.report import report_text, trajectory_text
 
-    program = load(path, **(reader_options or {}))
     if cell is None:
         cell = load_cell(robot, cell_file)
+    program = load(path, cell=cell, **(reader_options or {}))
     choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
     planned = plan(program, cell, progress=progress)
     files = emit(planned, target, simulate, force_target=force_target)

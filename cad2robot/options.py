@@ -25,11 +25,18 @@ def add_drawing_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workpiece", metavar="MESH", action="append", default=[],
                         help="a mesh of the part or fixtures (any format trimesh reads), in the drawing's units and "
                              "placement; its faces are checked for collision. May be given more than once")
+    parser.add_argument("--units", choices=("mm", "cm", "m", "inch", "foot"), default=None,
+                        help="unit of a mesh file that carries none (OBJ, PLY, STL, OFF; default mm)")
+    parser.add_argument("--detect-seams", action="store_true",
+                        help="find the fillet seams where the mesh's parts touch (docs/seams.md)")
+    parser.add_argument("--label", default=None, metavar="LABEL",
+                        help="the WELD label detected seams are welded with (default: the cell's [seams] default_label)")
 
 
 def reader_options(args: argparse.Namespace) -> dict:
     """The reader options of `add_drawing_arguments`, as `cad2robot.load` takes them."""
-    return {"chord_tol_mm": args.chord_tol_mm, "join_tol_mm": args.join_tol_mm, "workpiece": tuple(args.workpiece)}
+    return {"chord_tol_mm": args.chord_tol_mm, "join_tol_mm": args.join_tol_mm, "workpiece": tuple(args.workpiece),
+            "units": args.units, "detect_seams": args.detect_seams, "label": args.label}
 
 
 def add_cell_arguments(parser: argparse.ArgumentParser) -> None:

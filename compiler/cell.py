@@ -20,6 +20,9 @@ from compiler.constraints import CONSTRAINTS
 from compiler.program import ArcControl, Cell, CollisionSettings, Fixture, ToolData, TorchBody
 from compiler.settings import Field, PlanSettings
 from cad2robot.core.units import DEG, MM, deg_to_rad, mm_to_m
+from importers.errors import InputError
+from importers.labels import parse_label
+from importers.seams import SeamSettings
 from cad2robot.core.spatial import rotation_from_euler_zyx as euler_zyx_to_matrix
 from cad2robot.core.spatial import rotation_from_quaternion_wxyz as quat_to_matrix
 
@@ -87,6 +90,12 @@ SCHEMA["collision"] = {
     "nozzle_exempt_mm": Field("number", 0.0, 100.0),
     "detour_height_mm": Field("number", 0.0, 2000.0),
     "clearance_plane_mm": Field("number", -10000.0, 10000.0),
+}
+SCHEMA["seams"] = {  # --detect-seams (importers/seams.py, docs/seams.md)
+    "default_label": Field("string"),
+    "min_angle_deg": Field("number", 1.0, 179.0),
+    "max_angle_deg": Field("number", 1.0, 179.0),
+    "min_length_mm": Field("number", 0.0, 100000.0),
 }
 for _c in CONSTRAINTS:
     if _c.setting is not None:
@@ -374,6 +383,21 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
         clearance_plane_m=None if g("collision", "clearance_plane_mm") is None
         else mm_to_m(float(g("collision", "clearance_plane_mm"))),
     )
+    seam_defaults = SeamSettings()
+    seams = SeamSettings(
+        label=g("seams", "default_label"),
+        min_angle_rad=deg_to_rad(float(g("seams", "min_angle_deg", seam_defaults.min_angle_rad / DEG))),
+        max_angle_rad=deg_to_rad(float(g("seams", "max_angle_deg", seam_defaults.max_angle_rad / DEG))),
+        min_length_m=mm_to_m(float(g("seams", "min_length_mm", seam_defaults.min_length_m / MM))),
+    )
+    if seams.min_angle_rad > seams.max_angle_rad:
+        reader.fail("seams.min_angle_deg", f"{seams.min_angle_rad / DEG:g} deg is above max_angle_deg "
+                    f"{seams.max_angle_rad / DEG:g} deg")
+    if seams.label is not None:
+        try:
+            parse_label(seams.label)
+        except InputError as error:
+            reader.fail("seams.default_label", error.message, error.hint)
     torch_bodies = tuple(_torch_body(reader, k, entry) for k, entry in enumerate(reader.entries("torch_body")))
     fixtures = tuple(_fixture(reader, k, entry, wobj, path.parent) for k, entry in enumerate(reader.entries("fixtures")))
     return Cell(
@@ -391,6 +415,7 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
         torch_bodies=torch_bodies,
         fixtures=fixtures,
         collision=collision,
+        seams=seams,
         targets=reader.targets(),
     )
 

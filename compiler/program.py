@@ -16,6 +16,7 @@ from compiler.robots import Robot
 from compiler.records import PlanReport
 from compiler.settings import PlanSettings
 from importers.ir import Source, WeldLabel, WeldProgram
+from importers.seams import SeamSettings
 
 
 @dataclass(frozen=True, eq=False)
@@ -98,6 +99,7 @@ class Cell:
     torch_bodies: tuple[TorchBody, ...] = ()  # the torch's collision model ([[torch_body]])
     fixtures: tuple[Fixture, ...] = ()  # the table and other fixed obstacles ([[fixtures]])
     collision: CollisionSettings = field(default_factory=CollisionSettings)
+    seams: SeamSettings = field(default_factory=SeamSettings)  # [seams]: how --detect-seams finds seams
     # [targets.<name>] tables: settings of one target, declared and checked by that target's emitter
     targets: Mapping[str, Mapping[str, object]] = field(default_factory=lambda: MappingProxyType({}))
 

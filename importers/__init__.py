@@ -12,6 +12,7 @@ from pathlib import Path as _FilePath
 from . import dxf, mesh
 from .drawing import Drawing
 from .errors import InputError
+from .seams import SeamSettings
 
 # Every reader takes the path (a str) and the chord tolerance in mm, and returns a `Drawing`.
 Reader = Callable[..., Drawing]
@@ -32,11 +33,14 @@ def _table(*formats: tuple[tuple[str, ...], Reader]) -> dict[str, Reader]:
 LOADERS: dict[str, Reader] = _table((dxf.SUFFIXES, dxf.read_dxf), (mesh.SUFFIXES, mesh.read_mesh))
 
 
-def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpiece=()):
+def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpiece=(), units: str | None = None,
+         seams: SeamSettings | None = None):
     """Read a CAD file into a `WeldProgram`; InputError for an unknown suffix or bad content.
 
     `workpiece`: mesh files (any format trimesh reads) added to the drawing's faces, in the drawing's
-    units and placement (a mesh that says its units keeps them).
+    units and placement (a mesh that says its units keeps them). `units`: the unit of a mesh file
+    that carries none (OBJ, PLY, STL, OFF; default mm). `seams`: find the seams between the mesh's
+    parts (`importers.seams`, docs/seams.md) and weld them with `seams.label`.
     """
     suffix = _FilePath(path).suffix.lower()
     if suffix not in LOADERS:
@@ -56,8 +60,25 @@ def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpie
     # with every `import importers.ir` of the planner and the preview
     from .weld import build_program
 
-    drawing = LOADERS[suffix](str(path), chord_tol_mm=chord_tol_mm)
+    mesh_options = {}
+    if units is not None:
+        mesh_options["units"] = units
+    if seams is not None:
+        _check_seam_label(seams, str(path))
+        mesh_options["seams"] = seams
+    if mesh_options and LOADERS[suffix] is not mesh.read_mesh:
+        asked = " and ".join(f for f, o in (("--units", "units"), ("--detect-seams", "seams")) if o in mesh_options)
+        raise InputError(f"{asked} applies to mesh files, not {suffix} drawings", file=str(path),
+                         hint="a DXF says its own units and draws its seams on WELD layers")
+    drawing = LOADERS[suffix](str(path), chord_tol_mm=chord_tol_mm, **mesh_options)
     program = build_program(drawing, chord_tol_mm=chord_tol_mm, join_tol_mm=join_tol_mm)
+    if LOADERS[suffix] is mesh.read_mesh and not program.paths:
+        raise InputError(
+            "the mesh has no seams: no line geometry is named with a WELD label",
+            file=str(path),
+            hint="name the seam lines with WELD labels (docs/seams.md), or find the seams between the parts "
+                 "with --detect-seams --label 'WELD 0 ...'",
+        )
     for extra in workpiece:
         program = _with_workpiece(program, str(extra), drawing.scale_to_mm)
     return program
@@ -89,3 +110,16 @@ def _with_workpiece(program, file: str, drawing_mm_per_unit: float):
     face_layers = tuple(old.face_layers) + (name,) * len(faces)
     workpiece = dataclasses.replace(old, layers=layers, faces_m=faces_all, face_layers=face_layers)
     return dataclasses.replace(program, workpiece=workpiece)
+
+
+def _check_seam_label(seams: SeamSettings, file: str) -> None:
+    """The label detected seams are welded with: given, and a weld label (type 0)."""
+    from .labels import parse_label
+
+    if not seams.label:
+        raise InputError("--detect-seams needs the WELD label to weld the seams with", file=file,
+                         hint="give --label 'WELD 0 <current> <voltage> <speed> <zone>', or the cell's "
+                              "[seams] default_label")
+    if not parse_label(seams.label, file=file).is_weld:
+        raise InputError(f"the seam label {seams.label!r} is an arc-off label (type 1)", file=file,
+                         layer=seams.label, hint="detected seams are welded: give a type 0 label")

@@ -53,6 +53,7 @@ class Source:
     handle: str | None = None
     line: int | None = None  # 1-based line of the entity's `0` group in the DXF file
     block_path: tuple[str, ...] = ()  # INSERT chain the entity was expanded through
+    parts: tuple[str, ...] = ()  # a detected seam: the two parts it joins (importers.seams)
 
     def describe(self) -> str:
         text = f"{self.file}"
@@ -61,6 +62,8 @@ class Source:
         text += f" layer {self.layer!r} {self.entity}"
         if self.handle:
             text += f" #{self.handle}"
+        if self.parts:
+            text += " between " + " and ".join(repr(part) for part in self.parts)
         return text
 
 

@@ -1,20 +1,25 @@
-"""Mesh scenes (glTF/GLB, OBJ, STL, PLY, OFF) -> `Drawing`, read with trimesh.
+"""Mesh scenes (glTF/GLB, OBJ, STL, PLY, OFF) -> `Drawing`, read with trimesh (OBJ by our own reader).
 
-Named line geometry (glTF `LINES`) on a WELD label becomes weld paths; faces are workpiece.
+Line geometry named with a WELD label becomes weld paths: glTF `LINES`, OBJ `l` records under an
+`o`/`g` name, PLY edges named by a header comment (docs/seams.md). Faces are the workpiece; with
+`--detect-seams` the bodies are parts and the seams where they touch are found (`importers.seams`).
 """
 
 from __future__ import annotations
 
+import math
 import re
+from dataclasses import dataclass, field
 from pathlib import Path as _FilePath
 
 import numpy as np
 
 from .drawing import Drawing, DrawingCurve
 from .errors import InputError
-from cad2robot.core.curves import Polyline
+from cad2robot.core.curves import Line, Polyline
 from .ir import Source
 from .labels import is_weld_layer
+from .seams import SeamSettings
 
 # trimesh's unit names -> millimetres per unit
 _MM_PER_UNIT = {
@@ -30,86 +35,149 @@ _LINE_FORMATS = (".glb", ".gltf")  # the formats whose line geometry trimesh rea
 _UNIQUE_SUFFIX = re.compile(r"_\d+$")
 
 
-def read_mesh(path: str, *, chord_tol_mm: float = 0.01) -> Drawing:
-    """Read a mesh scene in millimetres; InputError when it cannot be read or carries no paths.
+def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None,
+              seams: SeamSettings | None = None) -> Drawing:
+    """Read a mesh scene in millimetres; InputError when it cannot be read.
 
     `chord_tol_mm` is the option every reader takes; mesh lines are polylines already, with
-    nothing to flatten, so it changes nothing here.
+    nothing to flatten, so it changes nothing here. `units` is the unit of a file that carries
+    none (OBJ, PLY, STL, OFF; default mm). With `seams` the file's bodies are parts and the
+    seams where they touch are found (`importers.seams`) and welded with `seams.label`.
     """
-    import trimesh
-
     suffix = _FilePath(path).suffix.lower()
     if suffix == ".obj":
-        _refuse_obj_lines(path)
-    try:
-        scene = trimesh.load(path, force="scene")
-    except Exception as error:  # trimesh raises many types for a bad file
-        raise InputError(f"cannot read the {suffix[1:].upper()} file: {error}", file=path,
-                         hint="check that the file is complete and of the type its suffix says") from None
+        scene = _read_obj(path)
+    else:
+        scene = _read_trimesh(path, suffix)
+        if suffix == ".ply":
+            scene.lines.extend(_ply_edges(path))
 
     warnings = []
-    units = (scene.units or "").lower() or None
-    if units is None and suffix in _LINE_FORMATS:
-        units = "meters"  # glTF 2.0 specification: "the units for all linear distances are meters"
-    if units is None:
+    if units is not None and units.lower() not in _MM_PER_UNIT:
+        raise InputError(f"unknown length unit {units!r}", file=path,
+                         hint="give --units as one of mm, cm, m, inch, foot")
+    file_units = scene.units
+    if file_units is None and suffix in _LINE_FORMATS:
+        file_units = "meters"  # glTF 2.0 specification: "the units for all linear distances are meters"
+    if file_units is not None and file_units not in _MM_PER_UNIT:
+        raise InputError(f"unknown length unit {file_units!r}", file=path, hint="export in metres or millimetres")
+    if file_units is not None and units is not None and _MM_PER_UNIT[file_units] != _MM_PER_UNIT[units.lower()]:
+        raise InputError(f"the file is in {file_units}, but --units says {units}", file=path,
+                         hint="leave --units out for a file that says its units")
+    if file_units is None and units is None:
         mm_per_unit, unit_name = 1.0, "unitless"
-        warnings.append(f"{path}: {suffix[1:].upper()} files carry no units: read as millimetres")
-    elif units in _MM_PER_UNIT:
-        mm_per_unit = _MM_PER_UNIT[units]
-        unit_name = _UNIT_NAMES[mm_per_unit]
+        warnings.append(f"{path}: {suffix[1:].upper()} files carry no units: unitless, read as millimetres (--units names them)")
     else:
-        raise InputError(f"unknown length unit {units!r}", file=path, hint="export in metres or millimetres")
+        mm_per_unit = _MM_PER_UNIT[file_units or units.lower()]
+        unit_name = _UNIT_NAMES[mm_per_unit]
 
-    curves, faces, face_layers, names = [], [], [], []
-    skipped: dict[str, int] = {}
-    for node in scene.graph.nodes_geometry:
-        transform, geometry_name = scene.graph[node]
-        geometry = scene.geometry[geometry_name]
-        name = _label_name(geometry_name, node)
-        names.append(name)
-        matrix = np.asarray(transform, dtype=float)
-        kind = type(geometry).__name__
-        if kind == "Path3D":
-            for points in _polylines(geometry, suffix in _LINE_FORMATS):
-                points_mm = (points @ matrix[:3, :3].T + matrix[:3, 3]) * mm_per_unit
-                if len(points_mm) < 2:
-                    continue
-                primitive = Polyline(points_mm)
-                source = Source(path, name, f"Path3D {node}")
-                curves.append(DrawingCurve(name, "POLYLINE", primitive, primitive.points, source))
-        elif kind == "Trimesh" and len(geometry.faces):
-            if is_weld_layer(name):
-                raise InputError(
-                    f"mesh {node!r} is named as a WELD label but has faces",
-                    file=path, layer=name,
-                    hint="a weld path must be line geometry (a glTF LINES primitive), not a surface",
-                )
-            vertices = np.asarray(geometry.vertices, dtype=float) @ matrix[:3, :3].T + matrix[:3, 3]
-            triangles = vertices[np.asarray(geometry.faces)] * mm_per_unit
-            faces.append(triangles)
-            face_layers.extend([name] * len(triangles))
-        else:
-            skipped[kind] = skipped.get(kind, 0) + 1
-            if is_weld_layer(name):
-                raise InputError(
-                    f"{kind} {node!r} is named as a WELD label but is not line geometry",
-                    file=path, layer=name, hint="export the weld path as lines in glTF/GLB",
-                )
+    curves = []
+    for name, points, source in scene.lines:
+        points_mm = np.asarray(points, dtype=float) * mm_per_unit
+        if len(points_mm) < 2:
+            continue
+        primitive = Line(points_mm[0], points_mm[1]) if len(points_mm) == 2 else Polyline(points_mm)
+        kind = "LINE" if len(points_mm) == 2 else "POLYLINE"
+        curves.append(DrawingCurve(name, kind, primitive, np.asarray(points_mm), source))
+    for name in scene.face_names:
+        if is_weld_layer(name):
+            raise InputError(
+                f"mesh object {name!r} is named as a WELD label but has faces",
+                file=path, layer=name,
+                hint="a weld path must be line geometry (glTF LINES, OBJ 'l', PLY edges), not a surface",
+            )
+    vertices = np.asarray(scene.vertices, dtype=float).reshape(-1, 3) * mm_per_unit
+    face_index = np.asarray(scene.faces, dtype=np.int64).reshape(-1, 3)
+    faces = vertices[face_index] if len(face_index) else np.zeros((0, 3, 3))
+    face_layers = tuple(scene.face_names)
+    if seams is not None:
+        from .seams import bodies, detect
+
+        label = seams.label
+        assembly = detect(bodies(vertices, face_index, list(face_layers)), seams, path)
+        if not assembly.seams:
+            raise InputError(
+                "--detect-seams found no seam: no two parts touch along a concave edge of "
+                f"{math.degrees(seams.min_angle_rad):g} to {math.degrees(seams.max_angle_rad):g} deg "
+                f"at least {seams.min_length_m * 1e3:g} mm long",
+                file=path, hint="check that the parts touch (not a gap), or change the cell's [seams] limits",
+            )
+        for number, seam in enumerate(assembly.seams, start=1):
+            entity = f"seam {number}"
+            primitive = (Line(seam.points_mm[0], seam.points_mm[1]) if len(seam.points_mm) == 2
+                         else Polyline(seam.points_mm))
+            source = Source(path, label, entity, parts=seam.parts)
+            curves.append(DrawingCurve(label, primitive.kind.upper(), primitive, seam.points_mm, source))
+        # the welded assembly is the workpiece: the faces of the union, each named by its part
+        faces, face_layers = assembly.faces_mm, assembly.face_parts
 
     return Drawing(
         file=path,
         curves=tuple(curves),
-        faces=np.concatenate(faces) if faces else np.zeros((0, 3, 3)),
-        face_layers=tuple(face_layers),
+        faces=faces,
+        face_layers=face_layers,
         points=(),
         units=unit_name,
         scale_to_mm=mm_per_unit,
         version="",
         encoding="",
-        layers=tuple(dict.fromkeys(names)),
-        skipped=skipped,
+        layers=tuple(dict.fromkeys([name for name, _, _ in scene.lines] + list(scene.face_names))),
+        skipped=scene.skipped,
         warnings=tuple(warnings),
     )
+
+
+@dataclass
+class _Scene:
+    """A mesh file before units: named lines (name, (N, 3) points, Source) and shared-vertex faces."""
+
+    units: str | None = None
+    lines: list = field(default_factory=list)
+    vertices: list = field(default_factory=list)
+    faces: list = field(default_factory=list)
+    face_names: list = field(default_factory=list)
+    skipped: dict = field(default_factory=dict)
+
+
+def _read_trimesh(path: str, suffix: str) -> _Scene:
+    import trimesh
+
+    try:
+        loaded = trimesh.load(path, force="scene")
+    except Exception as error:  # trimesh raises many types for a bad file
+        raise InputError(f"cannot read the {suffix[1:].upper()} file: {error}", file=path,
+                         hint="check that the file is complete and of the type its suffix says") from None
+    scene = _Scene(units=(loaded.units or "").lower() or None)
+    offset = 0
+    vertices, faces = [], []
+    for node in loaded.graph.nodes_geometry:
+        transform, geometry_name = loaded.graph[node]
+        geometry = loaded.geometry[geometry_name]
+        name = _label_name(geometry_name, node)
+        matrix = np.asarray(transform, dtype=float)
+        kind = type(geometry).__name__
+        if kind == "Path3D":
+            if suffix == ".ply":
+                continue  # PLY edges are read with their labels by _ply_edges
+            for points in _polylines(geometry, suffix in _LINE_FORMATS):
+                placed = points @ matrix[:3, :3].T + matrix[:3, 3]
+                scene.lines.append((name, placed, Source(path, name, f"Path3D {node}")))
+        elif kind == "Trimesh" and len(geometry.faces):
+            placed = np.asarray(geometry.vertices, dtype=float) @ matrix[:3, :3].T + matrix[:3, 3]
+            vertices.append(placed)
+            faces.append(np.asarray(geometry.faces, dtype=np.int64) + offset)
+            offset += len(placed)
+            scene.face_names.extend([name] * len(geometry.faces))
+        else:
+            scene.skipped[kind] = scene.skipped.get(kind, 0) + 1
+            if is_weld_layer(name):
+                raise InputError(
+                    f"{kind} {node!r} is named as a WELD label but is not line geometry",
+                    file=path, layer=name, hint="export the weld path as lines in glTF/GLB",
+                )
+    scene.vertices = np.concatenate(vertices) if vertices else np.zeros((0, 3))
+    scene.faces = np.concatenate(faces) if faces else np.zeros((0, 3), dtype=np.int64)
+    return scene
 
 
 def _label_name(geometry_name: str, node: str) -> str:
@@ -149,16 +217,125 @@ def _polylines(path3d, gl_lines: bool) -> list[np.ndarray]:
     return [np.asarray(entity.discrete(vertices), dtype=float) for entity in entities]
 
 
-def _refuse_obj_lines(path: str) -> None:
-    """trimesh drops OBJ `l` elements (and gives their object name to the next faces)."""
+def _read_obj(path: str) -> _Scene:
+    """An OBJ file's `v`, `f`, `l`, `o` and `g` records (trimesh drops `l` and merges objects).
+
+    The name in force is that of the last `o` or `g` record (all of its text, so a label with
+    spaces is one name); faces are split into triangles as a fan, `l` records are polylines.
+    """
     try:
         with open(path, "rb") as handle:
-            for number, raw in enumerate(handle, start=1):
-                if raw.lstrip().startswith(b"l "):
-                    raise InputError(
-                        "OBJ line elements ('l') are not read",
-                        file=path, line=number,
-                        hint="export weld paths as glTF/GLB lines or as DXF; OBJ carries only the workpiece",
-                    )
+            data = handle.read()
     except OSError as error:
         raise InputError(f"cannot read the file: {error.strerror}", file=path) from None
+    scene = _Scene()
+    vertices: list[list[float]] = []
+    name = _FilePath(path).stem
+    pending_lines = []
+    faces = []
+    counts: dict[str, int] = {}
+    for number, raw in enumerate(data.decode("utf-8", errors="replace").splitlines(), start=1):
+        record = raw.split("#", 1)[0].strip()
+        if not record:
+            continue
+        word, _, rest = record.partition(" ")
+        rest = rest.strip()
+        try:
+            if word == "v":
+                vertices.append([float(value) for value in rest.split()[:3]])
+                if len(vertices[-1]) != 3:
+                    raise ValueError("a vertex needs x, y and z")
+            elif word in ("o", "g"):
+                name = rest or name
+            elif word in ("f", "l"):
+                index = [_obj_index(token, len(vertices)) for token in rest.split()]
+                if word == "f":
+                    if len(index) < 3:
+                        raise ValueError("a face needs three vertices")
+                    for k in range(1, len(index) - 1):
+                        faces.append((index[0], index[k], index[k + 1]))
+                        scene.face_names.append(name)
+                else:
+                    if len(index) < 2:
+                        raise ValueError("a line needs two vertices")
+                    counts[name] = counts.get(name, 0) + 1
+                    pending_lines.append((name, index, number, counts[name]))
+        except ValueError as error:
+            raise InputError(f"cannot read the OBJ {word!r} record: {error}", file=path, line=number,
+                             hint="check the file; OBJ indices start at 1") from None
+    points = np.asarray(vertices, dtype=float).reshape(-1, 3)
+    for name, index, number, count in pending_lines:
+        if max(index) >= len(points):
+            raise InputError(f"the OBJ line uses vertex {max(index) + 1}, but the file has {len(points)}",
+                             file=path, line=number, layer=name, hint="check the file's vertex numbers")
+        # the line number goes in the entity: program comments call a source's `line` a DXF line
+        scene.lines.append((name, points[index], Source(path, name, f"OBJ l {count} (line {number})")))
+    if faces and int(np.max(faces)) >= len(points):
+        raise InputError(f"an OBJ face uses vertex {int(np.max(faces)) + 1}, but the file has {len(points)}",
+                         file=path, hint="check the file's vertex numbers")
+    scene.vertices = points
+    scene.faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    return scene
+
+
+def _obj_index(token: str, count: int) -> int:
+    """0-based vertex index of an OBJ `f`/`l` token (`7`, `7/2/5`, `-1` = the last vertex so far)."""
+    value = int(token.split("/", 1)[0])
+    if value == 0:
+        raise ValueError("vertex index 0 (OBJ counts from 1)")
+    return value - 1 if value > 0 else count + value
+
+
+def _ply_edges(path: str) -> list:
+    """PLY `edge` elements (vertex1, vertex2) with their labels, through trimesh's PLY parser.
+
+    An edge's label is named by a header comment: `comment label <k> WELD ...` for the edges whose
+    `label` property is k, or `comment label WELD ...` for every edge of a file without that property.
+    Other edges are workpiece lines (layer: the file name).
+    """
+    from trimesh.exchange import ply
+
+    try:
+        with open(path, "rb") as handle:
+            header = []
+            for raw in handle:
+                text = raw.decode("utf-8", errors="replace").strip()
+                header.append(text)
+                if text == "end_header":
+                    break
+            handle.seek(0)
+            elements, is_ascii, _ = ply._parse_header(handle)
+            if "edge" not in elements:
+                return []
+            (ply._ply_ascii if is_ascii else ply._ply_binary)(elements, handle)
+    except Exception as error:  # trimesh raises many types for a bad file
+        raise InputError(f"cannot read the PLY edges: {error}", file=path,
+                         hint="check that the file is complete") from None
+    names: dict[int | None, str] = {}
+    for number, text in enumerate(header, start=1):
+        words = text.split(None, 2)
+        if len(words) == 3 and words[0] == "comment" and words[1] == "label":
+            key, _, label = words[2].partition(" ")
+            if key.isdigit() and label.strip():
+                names[int(key)] = label.strip()
+            else:
+                names[None] = words[2].strip()
+    vertex, edge = elements.get("vertex"), elements["edge"]
+    points = np.column_stack([_ply_column(vertex, axis) for axis in ("x", "y", "z")]).astype(float)
+    v1, v2 = _ply_column(edge, "vertex1").astype(int), _ply_column(edge, "vertex2").astype(int)
+    labels = _ply_column(edge, "label").astype(int) if "label" in edge["properties"] else None
+    workpiece = _FilePath(path).name
+    lines = []
+    for k in range(len(v1)):
+        if max(v1[k], v2[k]) >= len(points) or min(v1[k], v2[k]) < 0:
+            raise InputError(f"PLY edge {k} uses vertex {max(v1[k], v2[k])}, but the file has {len(points)}",
+                             file=path, hint="check the file's vertex numbers")
+        name = names.get(int(labels[k]), workpiece) if labels is not None else names.get(None, workpiece)
+        lines.append((name, points[[v1[k], v2[k]]], Source(path, name, f"PLY edge {k}")))
+    return lines
+
+
+def _ply_column(element, name: str) -> np.ndarray:
+    data = element["data"]
+    column = data[name] if isinstance(data, dict) else data[name]
+    return np.asarray(column).reshape(len(np.asarray(column)), -1)[:, 0]

@@ -23,8 +23,8 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from cad2robot.api import load, plan
 
-    program = load(args.file, **reader_options(args))
-    cell = cell_from_args(args)
+    cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
+    program = load(args.file, cell=cell, **reader_options(args))
     progress = Progress()
     try:
         planned = plan(program, cell, progress=progress)

@@ -14,7 +14,6 @@ import sys
 
 import numpy as np
 
-from importers import load
 from importers.ir import Segment, WeldProgram
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
@@ -28,6 +27,8 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
+    from cad2robot.api import load
+
     program = load(args.file, **reader_options(args))
     text = dumps(program_json(program)) if args.json else table(program, args.verbose)
     print(text)
@@ -114,6 +115,7 @@ def segment_json(segment: Segment) -> dict:
             "handle": source.handle,
             "line": source.line,
             "block_path": list(source.block_path),
+            **({"parts": list(source.parts)} if source.parts else {}),
         },
     }
 

@@ -25,8 +25,8 @@ def run(args) -> int:
     from cad2robot import preview
     from cad2robot.api import load, plan
 
-    program = load(args.file, **reader_options(args))
-    cell = cell_from_args(args)
+    cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
+    program = load(args.file, cell=cell, **reader_options(args))
     planned = plan(program, cell)
     if args.html:
         path = preview.write_html(planned, args.html)

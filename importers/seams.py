@@ -1,0 +1,311 @@
+"""Fillet seams found in a mesh assembly: where two touching parts meet along a concave edge.
+
+The parts (closed solids) are united with manifold3d; an edge of the union whose two triangles
+come from different parts and whose opening angle (measured in the air between the two faces)
+lies within the settings' range is on a seam. Those edges are chained into polylines, collinear
+runs merged into lines, and seams shorter than the settings' minimum dropped. Millimetres in and
+out, like every reader (`importers.mesh` turns the seams into drawing curves).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import InputError
+
+DEFAULT_MIN_ANGLE_DEG = 30.0
+DEFAULT_MAX_ANGLE_DEG = 150.0
+DEFAULT_MIN_LENGTH_MM = 5.0
+_COLLINEAR_MM = 1e-3  # a corner closer than this to the line through its neighbours is no corner
+# Parts that touch are grown by this much (at most) before the union, so that faces meant to lie
+# in one plane overlap instead of leaving a gap of rounding error, which manifold3d would keep
+_TOUCH_MM = 1e-4
+# growing leaves steps about _TOUCH_MM high where faces of two parts were flush (the ends of a
+# T-joint): an edge with a face narrower than this on either side is such a step, not a seam
+_SLIVER_MM = 10 * _TOUCH_MM
+
+
+@dataclass(frozen=True)
+class SeamSettings:
+    """How seams are found, SI inside (the cell's `[seams]` section in mm / deg, docs/seams.md).
+
+    `label` is the WELD label text every detected seam is welded with.
+    """
+
+    label: str | None = None
+    min_angle_rad: float = math.radians(DEFAULT_MIN_ANGLE_DEG)
+    max_angle_rad: float = math.radians(DEFAULT_MAX_ANGLE_DEG)
+    min_length_m: float = DEFAULT_MIN_LENGTH_MM * 1e-3
+
+
+@dataclass(frozen=True, eq=False)
+class Part:
+    """One body of the file: a closed solid, in millimetres."""
+
+    name: str
+    vertices: np.ndarray  # (V, 3) mm, shared by the faces
+    faces: np.ndarray  # (F, 3) vertex indices, outward (counter-clockwise seen from outside)
+
+
+@dataclass(frozen=True, eq=False)
+class Seam:
+    """A detected seam: its corner points (mm, travel order) and the two parts it joins."""
+
+    points_mm: np.ndarray  # (N, 3); first == last for a closed seam
+    parts: tuple[str, str]
+    closed: bool
+
+    @property
+    def length_mm(self) -> float:
+        return float(np.linalg.norm(np.diff(self.points_mm, axis=0), axis=1).sum())
+
+
+@dataclass(frozen=True, eq=False)
+class Assembly:
+    """What detection gives: the seams, and the union's faces (mm) with the part of each face."""
+
+    seams: tuple[Seam, ...]
+    faces_mm: np.ndarray  # (T, 3, 3)
+    face_parts: tuple[str, ...]
+
+
+def bodies(vertices: np.ndarray, faces: np.ndarray, names: list[str]) -> list[Part]:
+    """Split faces into connected bodies (faces joined through shared vertices).
+
+    `names[k]` is the object name of face k; a body takes the name of its first face, with
+    " #n" added when one object holds several bodies. Bodies are in the order of their first face.
+    """
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+
+    vertices = np.asarray(vertices, dtype=float)
+    faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    if len(faces) == 0:
+        return []
+    rows = np.concatenate([faces[:, 0], faces[:, 1]])
+    cols = np.concatenate([faces[:, 1], faces[:, 2]])
+    graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(vertices), len(vertices)))
+    _, vertex_body = connected_components(graph, directed=False)
+    face_body = vertex_body[faces[:, 0]]
+    # number the bodies in the order of their first face
+    _, first = np.unique(face_body, return_index=True)
+    order = np.argsort(first)
+    bodies_out: list[Part] = []
+    per_name: dict[str, int] = {}
+    ordered = [int(np.unique(face_body)[k]) for k in order]
+    totals: dict[str, int] = {}
+    for body in ordered:
+        name = names[int(np.flatnonzero(face_body == body)[0])]
+        totals[name] = totals.get(name, 0) + 1
+    for body in ordered:
+        picked = np.flatnonzero(face_body == body)
+        name = names[int(picked[0])]
+        per_name[name] = per_name.get(name, 0) + 1
+        label = name if totals[name] == 1 else f"{name} #{per_name[name]}"
+        used, local = np.unique(faces[picked], return_inverse=True)
+        bodies_out.append(Part(label, vertices[used], local.reshape(-1, 3)))
+    return bodies_out
+
+
+def _open_edges(faces: np.ndarray) -> int:
+    """Edges not shared by exactly one other face turned the other way (0 for a closed solid)."""
+    half = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
+    forward = {tuple(e) for e in half.tolist()}
+    return sum(1 for a, b in forward if (b, a) not in forward) + (len(half) - len(forward))
+
+
+def _manifold(part: Part, file: str):
+    import manifold3d
+
+    vertices = np.asarray(part.vertices, dtype=np.float64)
+    centre = vertices.mean(axis=0)
+    radius = float(np.linalg.norm(vertices - centre, axis=1).max()) if len(vertices) else 0.0
+    grown = centre + (vertices - centre) * (1.0 + _TOUCH_MM / radius) if radius > 0 else vertices
+    mesh = manifold3d.Mesh64(
+        vert_properties=np.ascontiguousarray(grown, dtype=np.float64),
+        tri_verts=np.ascontiguousarray(part.faces, dtype=np.uint32),
+    )
+    solid = manifold3d.Manifold(mesh)
+    status = solid.status()
+    if status != manifold3d.Error.NoError or solid.is_empty():
+        gaps = _open_edges(part.faces)
+        what = f"{gaps} open or repeated edge(s)" if gaps else f"manifold3d says {status.name}"
+        raise InputError(
+            f"part {part.name!r} is not a closed solid ({what}), so no seam can be found on it",
+            file=file,
+            hint="export each part as a closed (watertight) body, or draw the seams as WELD-labelled lines",
+        )
+    if solid.volume() <= 0:
+        raise InputError(f"part {part.name!r} is turned inside out (its volume is not positive)", file=file,
+                         hint="export the part with its faces pointing outwards")
+    return solid.as_original()
+
+
+def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:
+    """The seams where the parts touch (see the module's description); InputError for an open part."""
+    import manifold3d
+
+    if len(parts) < 2:
+        raise InputError(
+            f"the file holds {len(parts)} separate bod{'y' if len(parts) == 1 else 'ies'}: a seam needs two parts "
+            "that touch", file=file, hint="export the parts as separate bodies (not merged into one)")
+    solids = [_manifold(part, file) for part in parts]
+    ids = {solid.original_id(): k for k, solid in enumerate(solids)}
+    union = manifold3d.Manifold.batch_boolean(solids, manifold3d.OpType.Add)
+    mesh = union.to_mesh64()
+    verts = np.asarray(mesh.vert_properties, dtype=float)[:, :3]
+    tris = np.asarray(mesh.tri_verts, dtype=np.int64).reshape(-1, 3)
+    run_index = np.asarray(mesh.run_index, dtype=np.int64)
+    run_ids = np.asarray(mesh.run_original_id, dtype=np.int64)
+    tri_part = np.full(len(tris), -1, dtype=np.int64)
+    for k, original in enumerate(run_ids):
+        tri_part[run_index[k] // 3: run_index[k + 1] // 3] = ids.get(int(original), -1)
+    names = [part.name for part in parts]
+    faces_mm = verts[tris]
+    face_parts = tuple(names[p] if p >= 0 else "union" for p in tri_part)
+
+    edges = _seam_edges(verts, tris, tri_part, settings)
+    # the union was made of the grown parts: a seam corner that is a corner of a part goes back there
+    from scipy.spatial import cKDTree
+
+    originals = np.concatenate([part.vertices for part in parts])
+    distance, nearest = cKDTree(originals).query(verts, distance_upper_bound=10 * _TOUCH_MM)
+    snapped = np.isfinite(distance)
+    verts = verts.copy()
+    verts[snapped] = originals[nearest[snapped]]
+    seams = []
+    for chain, closed in _chains(edges[:, :2]):
+        pair = edges[chain[0], 2:4]
+        points = _corners(verts[_chain_vertices(edges, chain)], closed)
+        seam = _canonical(points, closed)
+        a, b = sorted((names[pair[0]], names[pair[1]]), key=names.index)
+        item = Seam(seam, (a, b), closed)
+        if item.length_mm * 1e-3 >= settings.min_length_m:
+            seams.append(item)
+    seams.sort(key=lambda s: tuple(np.round(s.points_mm[0], 6)) + tuple(np.round(s.points_mm[1], 6)))
+    return Assembly(tuple(seams), faces_mm, face_parts)
+
+
+def _seam_edges(verts, tris, tri_part, settings: SeamSettings) -> np.ndarray:
+    """(E, 4) rows (vertex a, vertex b, part of one side, part of the other) of the seam edges."""
+    n = len(tris)
+    half_a = tris.reshape(-1)
+    half_b = tris[:, [1, 2, 0]].reshape(-1)
+    tri_of = np.repeat(np.arange(n), 3)
+    opposite = tris[:, [2, 0, 1]].reshape(-1)  # the triangle's corner off each half-edge
+    lo, hi = np.minimum(half_a, half_b), np.maximum(half_a, half_b)
+    key = lo * (len(verts) + 1) + hi
+    order = np.argsort(key, kind="stable")
+    key_sorted = key[order]
+    # a manifold has every edge exactly twice: pair neighbours in the sorted keys
+    starts = np.flatnonzero(np.r_[True, key_sorted[1:] != key_sorted[:-1]])
+    counts = np.diff(np.r_[starts, len(key_sorted)])
+    pairs = starts[counts == 2]
+    h1, h2 = order[pairs], order[pairs + 1]
+    t1, t2 = tri_of[h1], tri_of[h2]
+    p1, p2 = tri_part[t1], tri_part[t2]
+    keep = (p1 != p2) & (p1 >= 0) & (p2 >= 0)
+    h1, h2, t1, t2, p1, p2 = h1[keep], h2[keep], t1[keep], t2[keep], p1[keep], p2[keep]
+    tri = verts[tris]
+    normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    normals /= np.maximum(np.linalg.norm(normals, axis=1), 1e-300)[:, None]
+    n1, n2 = normals[t1], normals[t2]
+    a, b = verts[half_a[h1]], verts[half_b[h1]]
+    axis = (b - a) / np.maximum(np.linalg.norm(b - a, axis=1), 1e-300)[:, None]
+    wide = np.ones(len(a), dtype=bool)
+    for corner in (verts[opposite[h1]], verts[opposite[h2]]):
+        wide &= np.linalg.norm(np.cross(corner - a, axis), axis=1) >= _SLIVER_MM
+    # concave: the other triangle's far corner lies outside this triangle's plane
+    rise = np.einsum("ij,ij->i", verts[opposite[h2]] - a, n1)
+    bend = np.arccos(np.clip(np.einsum("ij,ij->i", n1, n2), -1.0, 1.0))
+    opening = math.pi - bend  # the angle in the air between the two faces
+    concave = wide & (rise > 0) & (opening >= settings.min_angle_rad) & (opening <= settings.max_angle_rad)
+    return np.column_stack([half_a[h1], half_b[h1], p1, p2])[concave]
+
+
+def _chains(edges: np.ndarray) -> list[tuple[list[int], bool]]:
+    """Edge-index chains through vertices where exactly two seam edges meet; (chain, closed)."""
+    from collections import defaultdict
+
+    at: dict[int, list[int]] = defaultdict(list)
+    for k, (a, b) in enumerate(edges.tolist()):
+        at[a].append(k)
+        at[b].append(k)
+    used = np.zeros(len(edges), dtype=bool)
+
+    def walk(k: int, vertex: int) -> list[int]:
+        chain = []
+        while True:
+            used[k] = True
+            chain.append(k)
+            a, b = edges[k]
+            vertex = int(b if a == vertex else a)
+            nxt = [j for j in at[vertex] if not used[j]]
+            if len(at[vertex]) != 2 or not nxt:
+                return chain
+            k = nxt[0]
+
+    out = []
+    for vertex, ks in at.items():  # open chains start at an end or a branch
+        if len(ks) != 2:
+            for k in ks:
+                if not used[k]:
+                    out.append((walk(k, vertex), False))
+    for k in range(len(edges)):  # what is left are loops
+        if not used[k]:
+            out.append((walk(k, int(edges[k][0])), True))
+    return out
+
+
+def _chain_vertices(edges: np.ndarray, chain: list[int]) -> list[int]:
+    first = edges[chain[0]]
+    if len(chain) == 1:
+        return [int(first[0]), int(first[1])]
+    second = edges[chain[1]]
+    start = int(first[0]) if first[1] in second[:2] else int(first[1])
+    out = [start]
+    for k in chain:
+        a, b = edges[k][:2]
+        out.append(int(b if a == out[-1] else a))
+    return out
+
+
+def _corners(points: np.ndarray, closed: bool) -> np.ndarray:
+    """The polyline with every point dropped that lies on the line between its kept neighbours."""
+    keep = [0]
+    for k in range(1, len(points) - 1):
+        a, c = points[keep[-1]], points[k + 1]
+        between = points[keep[-1] + 1: k + 1]
+        axis = c - a
+        length = np.linalg.norm(axis)
+        if length == 0:
+            keep.append(k)
+            continue
+        off = np.linalg.norm(np.cross(between - a, axis / length), axis=1)
+        if off.max() > _COLLINEAR_MM:
+            keep.append(k)
+    keep.append(len(points) - 1)
+    out = points[keep]
+    if closed and len(out) > 3:
+        # the loop's start may sit in the middle of a straight run: drop it there too
+        a, b, c = out[-2], out[0], out[1]
+        axis = c - a
+        if np.linalg.norm(np.cross(b - a, axis / np.linalg.norm(axis))) <= _COLLINEAR_MM:
+            out = np.vstack([out[1:-1], out[1:2]])
+    return out
+
+
+def _canonical(points: np.ndarray, closed: bool) -> np.ndarray:
+    """The same seam whatever order the union's vertices came in: start at the smallest corner."""
+    rounded = [tuple(p) for p in np.round(points, 6)]
+    if not closed:
+        return points if rounded[0] <= rounded[-1] else points[::-1].copy()
+    ring = points[:-1]
+    k = min(range(len(ring)), key=lambda i: rounded[i])
+    ring = np.roll(ring, -k, axis=0)
+    if tuple(np.round(ring[-1], 6)) < tuple(np.round(ring[1], 6)):
+        ring = np.vstack([ring[:1], ring[1:][::-1]])
+    return np.vstack([ring, ring[:1]])
