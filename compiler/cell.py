@@ -96,6 +96,8 @@ SCHEMA["seams"] = {  # --detect-seams (importers/seams.py, docs/seams.md)
     "min_angle_deg": Field("number", 1.0, 179.0),
     "max_angle_deg": Field("number", 1.0, 179.0),
     "min_length_mm": Field("number", 0.0, 100000.0),
+    "corner_deg": Field("number", 1.0, 180.0),
+    "corner_setback_mm": Field("number", 0.1, 1000.0),
 }
 for _c in CONSTRAINTS:
     if _c.setting is not None:
@@ -389,6 +391,8 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
         min_angle_rad=deg_to_rad(float(g("seams", "min_angle_deg", seam_defaults.min_angle_rad / DEG))),
         max_angle_rad=deg_to_rad(float(g("seams", "max_angle_deg", seam_defaults.max_angle_rad / DEG))),
         min_length_m=mm_to_m(float(g("seams", "min_length_mm", seam_defaults.min_length_m / MM))),
+        split_rad=deg_to_rad(float(g("seams", "corner_deg", seam_defaults.split_rad / DEG))),
+        setback_m=mm_to_m(float(g("seams", "corner_setback_mm", seam_defaults.setback_m / MM))),
     )
     if seams.min_angle_rad > seams.max_angle_rad:
         reader.fail("seams.min_angle_deg", f"{seams.min_angle_rad / DEG:g} deg is above max_angle_deg "

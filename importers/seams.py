@@ -19,6 +19,8 @@ from .errors import InputError
 DEFAULT_MIN_ANGLE_DEG = 30.0
 DEFAULT_MAX_ANGLE_DEG = 150.0
 DEFAULT_MIN_LENGTH_MM = 5.0
+DEFAULT_SPLIT_DEG = 45.0
+DEFAULT_SETBACK_MM = 5.0
 _COLLINEAR_MM = 1e-3  # a corner closer than this to the line through its neighbours is no corner
 # Parts that touch are grown by this much (at most) before the union, so that faces meant to lie
 # in one plane overlap instead of leaving a gap of rounding error, which manifold3d would keep
@@ -39,6 +41,8 @@ class SeamSettings:
     min_angle_rad: float = math.radians(DEFAULT_MIN_ANGLE_DEG)
     max_angle_rad: float = math.radians(DEFAULT_MAX_ANGLE_DEG)
     min_length_m: float = DEFAULT_MIN_LENGTH_MM * 1e-3
+    split_rad: float = math.radians(DEFAULT_SPLIT_DEG)  # a seam turning more at one corner is two seams
+    setback_m: float = DEFAULT_SETBACK_MM * 1e-3  # ... each stopping this far short of that corner
 
 
 @dataclass(frozen=True, eq=False)
@@ -164,11 +168,10 @@ def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:
     for k, original in enumerate(run_ids):
         tri_part[run_index[k] // 3: run_index[k + 1] // 3] = ids.get(int(original), -1)
     names = [part.name for part in parts]
-    faces_mm = verts[tris]
-    face_parts = tuple(names[p] if p >= 0 else "union" for p in tri_part)
-
     edges = _seam_edges(verts, tris, tri_part, settings)
-    # the union was made of the grown parts: a seam corner that is a corner of a part goes back there
+
+    # the union was made of the grown parts: a corner of the union that is a corner of a part goes
+    # back there, and the steps growing left where faces were flush (slivers) are left out
     from scipy.spatial import cKDTree
 
     originals = np.concatenate([part.vertices for part in parts])
@@ -176,17 +179,33 @@ def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:
     snapped = np.isfinite(distance)
     verts = verts.copy()
     verts[snapped] = originals[nearest[snapped]]
+    faces_mm = verts[tris]
+    keep = _altitudes(faces_mm) >= _SLIVER_MM
+    faces_mm = faces_mm[keep]
+    face_parts = tuple(names[p] if p >= 0 else "union" for p in tri_part[keep])
     seams = []
     for chain, closed in _chains(edges[:, :2]):
         pair = edges[chain[0], 2:4]
         points = _corners(verts[_chain_vertices(edges, chain)], closed)
-        seam = _canonical(points, closed)
         a, b = sorted((names[pair[0]], names[pair[1]]), key=names.index)
-        item = Seam(seam, (a, b), closed)
-        if item.length_mm * 1e-3 >= settings.min_length_m:
-            seams.append(item)
+        for piece, loop, cut_start, cut_end in _split(points, closed, settings.split_rad):
+            if not loop:
+                piece = _set_back(piece, settings.setback_m * 1e3 if cut_start else 0.0,
+                                  settings.setback_m * 1e3 if cut_end else 0.0)
+                if piece is None:
+                    continue
+            item = Seam(_canonical(piece, loop), (a, b), loop)
+            if item.length_mm * 1e-3 >= settings.min_length_m:
+                seams.append(item)
     seams.sort(key=lambda s: tuple(np.round(s.points_mm[0], 6)) + tuple(np.round(s.points_mm[1], 6)))
     return Assembly(tuple(seams), faces_mm, face_parts)
+
+
+def _altitudes(triangles: np.ndarray) -> np.ndarray:
+    """The smallest height of each triangle (F, 3, 3) over its sides."""
+    area2 = np.linalg.norm(np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0]), axis=1)
+    longest = np.max(np.linalg.norm(triangles[:, [1, 2, 0]] - triangles, axis=2), axis=1)
+    return area2 / np.maximum(longest, 1e-300)
 
 
 def _seam_edges(verts, tris, tri_part, settings: SeamSettings) -> np.ndarray:
@@ -296,6 +315,40 @@ def _corners(points: np.ndarray, closed: bool) -> np.ndarray:
         if np.linalg.norm(np.cross(b - a, axis / np.linalg.norm(axis))) <= _COLLINEAR_MM:
             out = np.vstack([out[1:-1], out[1:2]])
     return out
+
+
+def _split(points: np.ndarray, closed: bool, split_rad: float) -> list[tuple[np.ndarray, bool, bool, bool]]:
+    """The polyline cut at every corner that turns by more than `split_rad`: (piece, closed, cut at
+    its start, cut at its end)."""
+    d = np.diff(points, axis=0)
+    d /= np.linalg.norm(d, axis=1)[:, None]
+    turn = np.arccos(np.clip(np.einsum("ij,ij->i", d[:-1], d[1:]), -1.0, 1.0))
+    cuts = [int(k) + 1 for k in np.flatnonzero(turn > split_rad)]
+    if closed:
+        if not cuts and math.acos(float(np.clip(d[-1] @ d[0], -1.0, 1.0))) <= split_rad:
+            return [(points, True, False, False)]
+        if math.acos(float(np.clip(d[-1] @ d[0], -1.0, 1.0))) > split_rad:
+            cuts = [0] + cuts  # the loop's own start is a corner
+        else:  # start the pieces at a cut, so the loop's start joins its end
+            points = np.vstack([points[cuts[0]:-1], points[:cuts[0] + 1]])
+            cuts = [c - cuts[0] for c in cuts]
+        bounds = cuts + [len(points) - 1] if cuts[-1] != len(points) - 1 else cuts
+        return [(points[a:b + 1], False, True, True) for a, b in zip(bounds, bounds[1:]) if b > a]
+    bounds = [0] + cuts + [len(points) - 1]
+    last = len(bounds) - 2
+    return [(points[a:b + 1], False, k > 0, k < last) for k, (a, b) in enumerate(zip(bounds, bounds[1:])) if b > a]
+
+
+def _set_back(points: np.ndarray, at_start: float, at_end: float) -> np.ndarray | None:
+    """The polyline with `at_start` / `at_end` mm cut off its ends; None when nothing is left."""
+    seg = np.linalg.norm(np.diff(points, axis=0), axis=1)
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    lo, hi = at_start, s[-1] - at_end
+    if hi - lo <= 1e-9:
+        return None
+    inner = points[(s > lo) & (s < hi)]
+    ends = [np.array([np.interp(v, s, points[:, k]) for k in range(3)]) for v in (lo, hi)]
+    return np.vstack([ends[0], inner, ends[1]])
 
 
 def _canonical(points: np.ndarray, closed: bool) -> np.ndarray:

@@ -19,9 +19,9 @@ from pathlib import Path
 # the T-joint: base 300 x 200 x 10 mm, web 300 x 10 x 80 mm standing on it along x at y = 95..105
 BASE = ((0.0, 0.0, 0.0), (300.0, 200.0, 10.0))
 WEB = ((0.0, 95.0, 10.0), (300.0, 105.0, 90.0))
-# the frame: base 300 x 300 x 10 mm, four 40 x 40 x 120 mm tubes, their feet 60 mm in from the edges
+# the frame: base 300 x 300 x 10 mm, four 40 x 40 x 60 mm tubes, their feet 40 mm in from the edges
 FRAME_BASE = ((0.0, 0.0, 0.0), (300.0, 300.0, 10.0))
-TUBES = tuple(((x, y, 10.0), (x + 40.0, y + 40.0, 130.0)) for y in (60.0, 200.0) for x in (60.0, 200.0))
+TUBES = tuple(((x, y, 10.0), (x + 40.0, y + 40.0, 70.0)) for y in (40.0, 220.0) for x in (40.0, 220.0))
 
 WELD = "WELD 0 180 22.5 8 0"
 APPROACH = "WELD 1 0 0 200 0"

@@ -75,20 +75,27 @@ def test_repeated_label_names_made_unique_by_trimesh_still_read(tmp_path):
 
 
 def test_stl_is_workpiece_only_and_unitless(tmp_path):
+    from importers.mesh import read_mesh
+
     trimesh.creation.box(extents=(300, 200, 10)).export(tmp_path / "plate.stl")
-    program = load(tmp_path / "plate.stl")
-    assert program.paths == () and program.units == "unitless"
-    assert program.workpiece.faces_m.shape == (12, 3, 3)
-    assert np.abs(program.workpiece.faces_m[:, :, 0]).max() == pytest.approx(0.15)  # read as mm
-    assert any("no units" in w for w in program.warnings)
+    drawing = read_mesh(str(tmp_path / "plate.stl"))
+    assert drawing.curves == () and drawing.units == "unitless"
+    assert drawing.faces.shape == (12, 3, 3)
+    assert np.abs(drawing.faces[:, :, 0]).max() == pytest.approx(150)  # read as mm
+    assert any("no units" in w for w in drawing.warnings)
+    # as the drawing to weld, a mesh without seams is refused (tests/test_mesh_seams.py)
+    with pytest.raises(InputError, match="the mesh has no seams"):
+        load(tmp_path / "plate.stl")
 
 
-def test_obj_lines_are_refused(tmp_path):
+def test_obj_lines_are_read_with_their_object_name(tmp_path):
     file = tmp_path / "seam.obj"
     file.write_text("o PLATE\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\no WELD 0 150 21 10 0\nl 1 2\n")
-    with pytest.raises(InputError) as caught:
-        load(file)
-    assert caught.value.line == 7 and "glTF" in str(caught.value)
+    program = load(file)
+    (path,) = program.paths
+    assert path.segments[0].source.layer == "WELD 0 150 21 10 0"
+    assert path.segments[0].source.entity == "OBJ l 1 (line 7)"
+    assert program.workpiece.layers["PLATE"].faces == 1
 
 
 def test_weld_named_surface_is_refused(tmp_path):
