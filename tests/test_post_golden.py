@@ -30,7 +30,8 @@ def golden_files(case: ug.Case) -> dict[str, bytes]:
 
 
 def test_every_sample_has_goldens():
-    assert {c.sample for c in CASES} == {p.stem for p in ug.SAMPLES.glob("*.dxf")}
+    assert {c.sample for c in CASES} == {p.stem for p in ug.SAMPLES.glob("*.dxf")} | {
+        p.stem for p in ug.SAMPLES.iterdir() if p.suffix in (".obj", ".stl")}
     assert len(CASES) >= 5 * len(ug.PAIRS)
     present = [c for c in CASES if c.id not in SKIPPED]
     # at least one golden per target language

@@ -31,6 +31,22 @@ PAIRS = [
 ]
 
 
+# the mesh samples (samples/make_mesh_samples.py) and the reader options each is compiled with
+MESH_SAMPLES = {
+    "tjoint_labelled.obj": {},
+    "tjoint_plates.stl": {"detect_seams": True, "label": "WELD 0 180 22.5 8 0"},
+    "tube_frame.stl": {"detect_seams": True, "label": "WELD 0 180 22.5 8 0"},
+}
+
+
+def sample_file(sample: str) -> str:
+    """The file of a sample stem, relative to the repository (as the programs name it)."""
+    for name in MESH_SAMPLES:
+        if Path(name).stem == sample:
+            return f"samples/{name}"
+    return f"samples/{sample}.dxf"
+
+
 @dataclass(frozen=True)
 class Case:
     sample: str  # file stem in samples/
@@ -48,8 +64,8 @@ class Case:
 
 
 def cases() -> list[Case]:
-    return [Case(path.stem, robot, target, simulate) for path in sorted(SAMPLES.glob("*.dxf"))
-            for robot, target, simulate in PAIRS]
+    stems = [path.stem for path in sorted(SAMPLES.glob("*.dxf"))] + [Path(name).stem for name in MESH_SAMPLES]
+    return [Case(stem, robot, target, simulate) for stem in stems for robot, target, simulate in PAIRS]
 
 
 _PLANS: dict[tuple[str, str], object] = {}
@@ -57,16 +73,17 @@ _PLANS: dict[tuple[str, str], object] = {}
 
 def planned(sample: str, robot_name: str):
     """The planned program of a sample on a robot with its shipped cell; PlanningError when it does not plan."""
+    from cad2robot.api import load
     from compiler.cell import load_cell
     from compiler.planner import plan
-    from importers import load
 
     key = (sample, robot_name)
     if key not in _PLANS:
         cell = load_cell(robot_name=robot_name)
         robot = cell.robot
         try:
-            _PLANS[key] = plan(load(f"samples/{sample}.dxf"), cell)
+            options = MESH_SAMPLES.get(Path(sample_file(sample)).name, {})
+            _PLANS[key] = plan(load(sample_file(sample), cell=cell, **options), cell)
         except Exception as error:  # kept, so each case reports the same failure
             _PLANS[key] = error
     if isinstance(_PLANS[key], Exception):
