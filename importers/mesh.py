@@ -79,7 +79,7 @@ def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None
         primitive = Line(points_mm[0], points_mm[1]) if len(points_mm) == 2 else Polyline(points_mm)
         kind = "LINE" if len(points_mm) == 2 else "POLYLINE"
         curves.append(DrawingCurve(name, kind, primitive, np.asarray(points_mm), source))
-    for name in scene.face_names:
+    for name in dict.fromkeys(scene.face_names):
         if is_weld_layer(name):
             raise InputError(
                 f"mesh object {name!r} is named as a WELD label but has faces",

@@ -77,10 +77,12 @@ class Assembly:
 
 
 def bodies(vertices: np.ndarray, faces: np.ndarray, names: list[str]) -> list[Part]:
-    """Split faces into connected bodies (faces joined through shared vertices).
+    """Split faces into connected bodies: faces that share an edge are one body.
 
-    `names[k]` is the object name of face k; a body takes the name of its first face, with
-    " #n" added when one object holds several bodies. Bodies are in the order of their first face.
+    (Not a shared vertex: a reader that merges equal vertices may join a tube's foot to a corner
+    of the plate under it.) `names[k]` is the object name of face k; a body takes the name of its
+    first face, with " #n" added when one object holds several bodies. Bodies are in the order of
+    their first face.
     """
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import connected_components
@@ -89,29 +91,29 @@ def bodies(vertices: np.ndarray, faces: np.ndarray, names: list[str]) -> list[Pa
     faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
     if len(faces) == 0:
         return []
-    rows = np.concatenate([faces[:, 0], faces[:, 1]])
-    cols = np.concatenate([faces[:, 1], faces[:, 2]])
-    graph = coo_matrix((np.ones(len(rows)), (rows, cols)), shape=(len(vertices), len(vertices)))
-    _, vertex_body = connected_components(graph, directed=False)
-    face_body = vertex_body[faces[:, 0]]
-    # number the bodies in the order of their first face
-    _, first = np.unique(face_body, return_index=True)
-    order = np.argsort(first)
-    bodies_out: list[Part] = []
-    per_name: dict[str, int] = {}
-    ordered = [int(np.unique(face_body)[k]) for k in order]
+    a = faces.reshape(-1)
+    b = faces[:, [1, 2, 0]].reshape(-1)
+    key = np.minimum(a, b) * (len(vertices) + 1) + np.maximum(a, b)
+    order = np.argsort(key, kind="stable")
+    face_of = np.repeat(np.arange(len(faces)), 3)[order]
+    same = key[order][1:] == key[order][:-1]
+    graph = coo_matrix((np.ones(int(same.sum())), (face_of[:-1][same], face_of[1:][same])),
+                       shape=(len(faces), len(faces)))
+    _, face_body = connected_components(graph, directed=False)
+    labels, first = np.unique(face_body, return_index=True)
+    ordered = labels[np.argsort(first)]
+    members = [np.flatnonzero(face_body == body) for body in ordered]
     totals: dict[str, int] = {}
-    for body in ordered:
-        name = names[int(np.flatnonzero(face_body == body)[0])]
-        totals[name] = totals.get(name, 0) + 1
-    for body in ordered:
-        picked = np.flatnonzero(face_body == body)
+    for picked in members:
+        totals[names[int(picked[0])]] = totals.get(names[int(picked[0])], 0) + 1
+    seen: dict[str, int] = {}
+    out: list[Part] = []
+    for picked in members:
         name = names[int(picked[0])]
-        per_name[name] = per_name.get(name, 0) + 1
-        label = name if totals[name] == 1 else f"{name} #{per_name[name]}"
+        seen[name] = seen.get(name, 0) + 1
         used, local = np.unique(faces[picked], return_inverse=True)
-        bodies_out.append(Part(label, vertices[used], local.reshape(-1, 3)))
-    return bodies_out
+        out.append(Part(name if totals[name] == 1 else f"{name} #{seen[name]}", vertices[used], local.reshape(-1, 3)))
+    return out
 
 
 def _open_edges(faces: np.ndarray) -> int:
@@ -293,28 +295,41 @@ def _chain_vertices(edges: np.ndarray, chain: list[int]) -> list[int]:
 
 
 def _corners(points: np.ndarray, closed: bool) -> np.ndarray:
-    """The polyline with every point dropped that lies on the line between its kept neighbours."""
-    keep = [0]
-    for k in range(1, len(points) - 1):
-        a, c = points[keep[-1]], points[k + 1]
-        between = points[keep[-1] + 1: k + 1]
-        axis = c - a
-        length = np.linalg.norm(axis)
-        if length == 0:
-            keep.append(k)
+    """The polyline with the points dropped that lie within _COLLINEAR_MM of the line between the
+    kept ones (Douglas-Peucker): a straight run is one line, a faceted arc keeps its shape."""
+    if closed and len(points) > 3:
+        # a loop as two open halves, from its start to its farthest point and back
+        far = int(np.argmax(np.linalg.norm(points - points[0], axis=1)))
+        first, second = _simplified(points[: far + 1]), _simplified(points[far:])
+        out = np.vstack([first, second[1:]])
+        if len(out) > 4:  # the start may sit in the middle of a straight run: drop it there too
+            a, b, c = out[-2], out[0], out[1]
+            axis = (c - a) / np.linalg.norm(c - a)
+            if np.linalg.norm(np.cross(b - a, axis)) <= _COLLINEAR_MM:
+                out = np.vstack([out[1:-1], out[1:2]])
+        return out
+    return _simplified(points)
+
+
+def _simplified(points: np.ndarray) -> np.ndarray:
+    keep = np.zeros(len(points), dtype=bool)
+    keep[[0, -1]] = True
+    stack = [(0, len(points) - 1)]
+    while stack:
+        lo, hi = stack.pop()
+        if hi - lo < 2:
             continue
-        off = np.linalg.norm(np.cross(between - a, axis / length), axis=1)
-        if off.max() > _COLLINEAR_MM:
-            keep.append(k)
-    keep.append(len(points) - 1)
-    out = points[keep]
-    if closed and len(out) > 3:
-        # the loop's start may sit in the middle of a straight run: drop it there too
-        a, b, c = out[-2], out[0], out[1]
-        axis = c - a
-        if np.linalg.norm(np.cross(b - a, axis / np.linalg.norm(axis))) <= _COLLINEAR_MM:
-            out = np.vstack([out[1:-1], out[1:2]])
-    return out
+        a, axis = points[lo], points[hi] - points[lo]
+        length = np.linalg.norm(axis)
+        inner = points[lo + 1: hi] - a
+        along = inner @ (axis / length) if length > 0 else np.zeros(len(inner))
+        off = np.sqrt(np.maximum(np.einsum("ij,ij->i", inner, inner) - along * along, 0.0))
+        k = int(np.argmax(off))
+        if off[k] > _COLLINEAR_MM:
+            mid = lo + 1 + k
+            keep[mid] = True
+            stack += [(lo, mid), (mid, hi)]
+    return points[keep]
 
 
 def _split(points: np.ndarray, closed: bool, split_rad: float) -> list[tuple[np.ndarray, bool, bool, bool]]:

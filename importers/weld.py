@@ -106,10 +106,9 @@ def build_program(
     faces_mm = np.asarray(drawing.faces, dtype=float).reshape(-1, 3, 3)
     face_layers = tuple(drawing.face_layers)
     layer_faces: dict[str, int] = defaultdict(int)
-    weld_faces = 0
     for layer in face_layers:
         layer_faces[layer] += 1
-        weld_faces += is_weld_layer(layer)
+    weld_faces = sum(count for layer, count in layer_faces.items() if is_weld_layer(layer))
     if weld_faces:
         warnings.append(f"{weld_faces} face(s) on WELD layers are not paths: kept as workpiece")
     weld_points = sum(1 for layer, _ in drawing.points if is_weld_layer(layer))

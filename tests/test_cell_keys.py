@@ -165,7 +165,26 @@ EFFECTS = {
     "collision.nozzle_exempt_mm": ("irb1400", "book_linear_weld", None, 0.0, "fails:torch_clearance"),
     "collision.detour_height_mm": ("irb1400", "box_frame_fillets", None, 120.0, "plan"),
     "collision.clearance_plane_mm": ("irb1400", "box_frame_fillets", None, 300.0, "plan"),
+    # [seams]: what --detect-seams finds in the tube frame (16 seams of 30 mm with the defaults)
+    "seams.default_label": ("irb1400", "tube_frame.stl", None, "WELD 0 200 24 9.5 8 0", "seams"),
+    "seams.min_angle_deg": ("irb1400", "tube_frame.stl", None, 95.0, "seams"),
+    "seams.max_angle_deg": ("irb1400", "tube_frame.stl", None, 80.0, "seams"),
+    "seams.min_length_mm": ("irb1400", "tube_frame.stl", None, 35.0, "seams"),
+    "seams.corner_deg": ("irb1400", "tube_frame.stl", None, 120.0, "seams"),
+    "seams.corner_setback_mm": ("irb1400", "tube_frame.stl", None, 10.0, "seams"),
 }
+
+
+def detected_seams(robot: str, sample: str, sections: dict, label: str | None):
+    """(label, length) of every seam --detect-seams finds in a sample with the cell's [seams], or the refusal."""
+    from importers.errors import InputError
+
+    cell = cad2robot.load_cell(robot, **sections)
+    try:
+        program = cad2robot.load(REPO / "samples" / sample, detect_seams=True, label=label, cell=cell)
+    except InputError as error:
+        return ("refused", error.message)
+    return tuple((s.label.text, round(s.length_m, 9)) for p in program.paths for s in p.segments)
 
 
 def test_every_key_has_an_effect_probe():
@@ -196,6 +215,15 @@ def test_the_key_takes_effect(key, tmp_path):
     if effect == "robot":
         default, changed = cad2robot.load_cell(robot).robot, cad2robot.load_cell(robot, **sections).robot
         assert not np.array_equal(default.joint_limits, changed.joint_limits)
+        return
+    if effect == "seams":
+        label = None if name == "default_label" else LABEL.text
+        if name == "default_label":  # without it (and without --label) detection is refused
+            assert detected_seams(robot, sample, {}, label)[0] == "refused"
+            assert {text for text, _ in detected_seams(robot, sample, sections, label)} == {value}
+            return
+        base, new = detected_seams(robot, sample, {}, label), detected_seams(robot, sample, sections, label)
+        assert base[0] != "refused" and new != base, (base, new)
         return
     base = baseline(robot, sample, target, extra)
     if name.endswith("quat"):  # the default cells give the rotation as Euler angles: one or the other
