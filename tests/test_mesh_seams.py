@@ -330,3 +330,48 @@ def test_check_and_compile_plan_the_detected_seams_on_irb1400(sample, tmp_path, 
     assert seams == {"tjoint_plates.stl": 2, "tube_frame.stl": 16}[sample]
     # the default cell lights the arc with its I/O routine: once per seam, with the label's values
     assert program.read_text(encoding="latin-1").count("    weld_on 180, 22.5, 0;") == seams
+
+
+def test_the_mesh_samples_regenerate_byte_identically(tmp_path):
+    import subprocess
+
+    subprocess.run([sys.executable, str(SAMPLES / "make_mesh_samples.py"), str(tmp_path)], check=True, capture_output=True)
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(samples.SAMPLES)
+    for name in samples.SAMPLES:
+        assert (tmp_path / name).read_bytes() == (SAMPLES / name).read_bytes(), name
+
+
+def test_the_cell_refuses_bad_seam_settings():
+    from compiler.errors import CellError
+
+    with pytest.raises(CellError, match="seams.min_angle_deg"):
+        cad2robot.load_cell("irb1400", seams={"min_angle_deg": 120.0, "max_angle_deg": 100.0})
+    with pytest.raises(CellError, match="seams.default_label"):
+        cad2robot.load_cell("irb1400", seams={"default_label": "WELD 0 150 21"})
+    with pytest.raises(CellError, match="unknown key"):
+        cad2robot.load_cell("irb1400", seams={"min_angle": 20.0})
+
+
+def test_label_without_detect_seams_is_refused(capsys):
+    assert main(["inspect", str(SAMPLES / "tjoint_labelled.obj"), "--label", LABEL]) == 2
+    assert "--detect-seams is not given" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["inspect", "check", "compile", "preview"])
+def test_every_command_that_reads_a_drawing_takes_the_mesh_options(command):
+    from cad2robot.cli import build_parser
+    from cad2robot.options import reader_options
+
+    parser, _ = build_parser()
+    args = parser.parse_args([command, "x.stl", "--detect-seams", "--label", LABEL, "--units", "inch"]
+                             + ([] if command == "inspect" else ["--robot", "irb1400"]))
+    options = reader_options(args)
+    assert (options["detect_seams"], options["label"], options["units"]) == (True, LABEL, "inch")
+
+
+def test_preview_page_of_detected_seams(tmp_path):
+    page = tmp_path / "tjoint.html"
+    assert main(["preview", str(SAMPLES / "tjoint_plates.stl"), "--detect-seams", "--label", LABEL,
+                 "--robot", "irb1400", "--html", str(page)]) == 0
+    # the legend counts the two detected 300 mm fillets (the web's length, by hand)
+    assert "2 seams, 600.0 mm in all" in page.read_text(encoding="utf-8")
