@@ -161,6 +161,9 @@ def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:
     solids = [_manifold(part, file) for part in parts]
     ids = {solid.original_id(): k for k, solid in enumerate(solids)}
     union = manifold3d.Manifold.batch_boolean(solids, manifold3d.OpType.Add)
+    if union.status() != manifold3d.Error.NoError:
+        raise InputError(f"manifold3d cannot unite the parts ({union.status().name})", file=file,
+                         hint="check that every part is a clean closed solid")
     mesh = union.to_mesh64()
     verts = np.asarray(mesh.vert_properties, dtype=float)[:, :3]
     tris = np.asarray(mesh.tri_verts, dtype=np.int64).reshape(-1, 3)
@@ -186,7 +189,7 @@ def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:
     faces_mm = faces_mm[keep]
     face_parts = tuple(names[p] if p >= 0 else "union" for p in tri_part[keep])
     seams = []
-    for chain, closed in _chains(edges[:, :2]):
+    for chain, closed in _chains(edges):
         pair = edges[chain[0], 2:4]
         points = _corners(verts[_chain_vertices(edges, chain)], closed)
         a, b = sorted((names[pair[0]], names[pair[1]]), key=names.index)
@@ -248,30 +251,36 @@ def _seam_edges(verts, tris, tri_part, settings: SeamSettings) -> np.ndarray:
 
 
 def _chains(edges: np.ndarray) -> list[tuple[list[int], bool]]:
-    """Edge-index chains through vertices where exactly two seam edges meet; (chain, closed)."""
+    """Edge-index chains through the vertices where exactly two seam edges of the same two parts
+    meet; (chain, closed). `edges` rows: (vertex a, vertex b, part, other part)."""
     from collections import defaultdict
 
     at: dict[int, list[int]] = defaultdict(list)
-    for k, (a, b) in enumerate(edges.tolist()):
+    pairs = [frozenset(row[2:4]) for row in edges.tolist()]
+    for k, (a, b) in enumerate(edges[:, :2].tolist()):
         at[a].append(k)
         at[b].append(k)
     used = np.zeros(len(edges), dtype=bool)
+
+    def through(vertex: int) -> bool:
+        ks = at[vertex]
+        return len(ks) == 2 and pairs[ks[0]] == pairs[ks[1]]
 
     def walk(k: int, vertex: int) -> list[int]:
         chain = []
         while True:
             used[k] = True
             chain.append(k)
-            a, b = edges[k]
+            a, b = edges[k][:2]
             vertex = int(b if a == vertex else a)
             nxt = [j for j in at[vertex] if not used[j]]
-            if len(at[vertex]) != 2 or not nxt:
+            if not through(vertex) or not nxt:
                 return chain
             k = nxt[0]
 
     out = []
-    for vertex, ks in at.items():  # open chains start at an end or a branch
-        if len(ks) != 2:
+    for vertex, ks in at.items():  # open chains start at an end, a branch or a change of parts
+        if not through(vertex):
             for k in ks:
                 if not used[k]:
                     out.append((walk(k, vertex), False))

@@ -375,3 +375,28 @@ def test_preview_page_of_detected_seams(tmp_path):
                  "--robot", "irb1400", "--html", str(page)]) == 0
     # the legend counts the two detected 300 mm fillets (the web's length, by hand)
     assert "2 seams, 600.0 mm in all" in page.read_text(encoding="utf-8")
+
+
+def test_a_seam_is_split_where_it_passes_from_one_part_to_the_next(tmp_path):
+    """Two webs end to end on one base: the fillet line y = 95 runs past both, but a seam joins two
+    parts, so it is two seams of 150 mm each, named by their parts; the webs' butt is flush (no seam)."""
+    (x0, y0, z0), (x1, y1, z1) = samples.WEB
+    lines = []
+    count = 0
+    for name, (lo, hi) in (("BASE", samples.BASE), ("WEB A", ((x0, y0, z0), (150.0, y1, z1))),
+                           ("WEB B", ((150.0, y0, z0), (x1, y1, z1)))):
+        corners, triangles = samples.box(lo, hi)
+        lines.append(f"o {name}")
+        lines += [f"v {x} {y} {z}" for x, y, z in corners]
+        lines += [f"f {a + 1 + count} {b + 1 + count} {c + 1 + count}" for a, b, c in triangles]
+        count += len(corners)
+    file = tmp_path / "two_webs.obj"
+    file.write_text("\n".join(lines) + "\n")
+    program = detected(file)
+    expected = [np.array([[xa, y, z0], [xb, y, z0]]) for y in (y0, y1) for xa, xb in ((x0, 150.0), (150.0, x1))]
+    segments = [s for p in program.paths for s in p.segments]
+    assert matches([mm(s.points_m) for s in segments], expected, 1e-6)
+    # the two seams of a side meet end to end, so they chain into one path, as drawn lines would
+    assert [len(p.segments) for p in program.paths] == [2, 2]
+    parts = sorted(s.source.parts for s in segments)
+    assert parts == [("BASE", "WEB A"), ("BASE", "WEB A"), ("BASE", "WEB B"), ("BASE", "WEB B")]
