@@ -21,13 +21,15 @@ DEFAULT_MAX_ANGLE_DEG = 150.0
 DEFAULT_MIN_LENGTH_MM = 5.0
 DEFAULT_SPLIT_DEG = 45.0
 DEFAULT_SETBACK_MM = 5.0
-_COLLINEAR_MM = 1e-3  # a corner closer than this to the line through its neighbours is no corner
-# Parts that touch are grown by this much (at most) before the union, so that faces meant to lie
-# in one plane overlap instead of leaving a gap of rounding error, which manifold3d would keep
-_TOUCH_MM = 1e-4
-# growing leaves steps about _TOUCH_MM high where faces of two parts were flush (the ends of a
-# T-joint): an edge with a face narrower than this on either side is such a step, not a seam
+# Every face of every part is moved out by this much before the union, so that faces meant to lie
+# in one plane overlap instead of leaving a gap of rounding error (an STL's float32 coordinates
+# are 6e-5 mm apart at 1 m), which manifold3d would keep as two faces and no seam
+_TOUCH_MM = 1e-3
+# where two parts' faces were flush (the ends of a T-joint) rounding leaves steps far lower than
+# this: an edge with a face narrower than this on either side is such a step, not a seam; and a
+# corner of the union this close to a corner of a part is that corner
 _SLIVER_MM = 10 * _TOUCH_MM
+_COLLINEAR_MM = 10 * _TOUCH_MM  # a point this close to the line between its neighbours is no corner
 
 
 @dataclass(frozen=True)
@@ -126,10 +128,7 @@ def _open_edges(faces: np.ndarray) -> int:
 def _manifold(part: Part, file: str):
     import manifold3d
 
-    vertices = np.asarray(part.vertices, dtype=np.float64)
-    centre = vertices.mean(axis=0)
-    radius = float(np.linalg.norm(vertices - centre, axis=1).max()) if len(vertices) else 0.0
-    grown = centre + (vertices - centre) * (1.0 + _TOUCH_MM / radius) if radius > 0 else vertices
+    grown = _grown(np.asarray(part.vertices, dtype=np.float64), np.asarray(part.faces), _TOUCH_MM)
     mesh = manifold3d.Mesh64(
         vert_properties=np.ascontiguousarray(grown, dtype=np.float64),
         tri_verts=np.ascontiguousarray(part.faces, dtype=np.uint32),
@@ -148,6 +147,26 @@ def _manifold(part: Part, file: str):
         raise InputError(f"part {part.name!r} is turned inside out (its volume is not positive)", file=file,
                          hint="export the part with its faces pointing outwards")
     return solid.as_original()
+
+
+def _grown(vertices: np.ndarray, faces: np.ndarray, offset: float) -> np.ndarray:
+    """The vertices moved so that every face plane moves `offset` outwards: at each vertex the
+    least-squares displacement d with n . d = offset for the normals n of its faces."""
+    tri = vertices[faces]
+    normals = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+    length = np.linalg.norm(normals, axis=1)
+    normals = normals[length > 0] / length[length > 0, None]
+    corners = faces[length > 0]
+    a = np.zeros((len(vertices), 3, 3))
+    b = np.zeros((len(vertices), 3))
+    outer = normals[:, :, None] * normals[:, None, :]
+    for k in range(3):
+        np.add.at(a, corners[:, k], outer)
+        np.add.at(b, corners[:, k], offset * normals)
+    # normals a vertex's faces share only roughly (a faceted cylinder) leave a direction nearly
+    # free: rcond drops it, so the vertex moves along the mean of its faces' normals there
+    d = np.einsum("vij,vj->vi", np.linalg.pinv(a, rcond=1e-3, hermitian=True), b)
+    return vertices + d
 
 
 def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:

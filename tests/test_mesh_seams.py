@@ -202,7 +202,7 @@ def test_the_tjoint_sample_seams_are_where_the_web_meets_the_base():
     assert set(program.workpiece.face_layers) == set(program.paths[0].segments[0].source.parts)
 
 
-@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("seed", range(12))
 def test_tjoint_seams_in_any_rigid_placement(tmp_path, seed):
     rotation, offset = random_placement(seed)
     parts = [box_mesh(*samples.BASE, rotation, offset), box_mesh(*samples.WEB, rotation, offset)]
