@@ -47,10 +47,10 @@ def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None
     suffix = _FilePath(path).suffix.lower()
     if suffix == ".obj":
         scene = _read_obj(path)
+    elif suffix == ".ply":
+        scene = _read_ply(path)
     else:
         scene = _read_trimesh(path, suffix)
-        if suffix == ".ply":
-            scene.lines.extend(_ply_edges(path))
 
     warnings = []
     if units is not None and units.lower() not in _MM_PER_UNIT:
@@ -157,8 +157,6 @@ def _read_trimesh(path: str, suffix: str) -> _Scene:
         matrix = np.asarray(transform, dtype=float)
         kind = type(geometry).__name__
         if kind == "Path3D":
-            if suffix == ".ply":
-                continue  # PLY edges are read with their labels by _ply_edges
             for points in _polylines(geometry, suffix in _LINE_FORMATS):
                 placed = points @ matrix[:3, :3].T + matrix[:3, 3]
                 scene.lines.append((name, placed, Source(path, name, f"Path3D {node}")))
@@ -286,8 +284,9 @@ def _obj_index(token: str, count: int) -> int:
     return value - 1 if value > 0 else count + value
 
 
-def _ply_edges(path: str) -> list:
-    """PLY `edge` elements (vertex1, vertex2) with their labels, through trimesh's PLY parser.
+def _read_ply(path: str) -> _Scene:
+    """A PLY file's faces and its `edge` elements with their labels, through trimesh's PLY parser
+    (trimesh's own loader refuses an edge element with a `label` property).
 
     An edge's label is named by a header comment: `comment label <k> WELD ...` for the edges whose
     `label` property is k, or `comment label WELD ...` for every edge of a file without that property.
@@ -305,14 +304,22 @@ def _ply_edges(path: str) -> list:
                     break
             handle.seek(0)
             elements, is_ascii, _ = ply._parse_header(handle)
-            if "edge" not in elements:
-                return []
             (ply._ply_ascii if is_ascii else ply._ply_binary)(elements, handle)
+            edge = elements.pop("edge", None)
+            mesh = ply._elements_to_kwargs(elements, fix_texture=False, image=None)
     except Exception as error:  # trimesh raises many types for a bad file
-        raise InputError(f"cannot read the PLY edges: {error}", file=path,
-                         hint="check that the file is complete") from None
+        raise InputError(f"cannot read the PLY file: {error}", file=path,
+                         hint="check that the file is complete and of the type its suffix says") from None
+    scene = _Scene()
+    workpiece = _FilePath(path).name
+    points = np.asarray(mesh.get("vertices", np.zeros((0, 3))), dtype=float).reshape(-1, 3)
+    scene.vertices = points
+    scene.faces = np.asarray(mesh.get("faces", np.zeros((0, 3))), dtype=np.int64).reshape(-1, 3)
+    scene.face_names = [workpiece] * len(scene.faces)
+    if edge is None:
+        return scene
     names: dict[int | None, str] = {}
-    for number, text in enumerate(header, start=1):
+    for text in header:
         words = text.split(None, 2)
         if len(words) == 3 and words[0] == "comment" and words[1] == "label":
             key, _, label = words[2].partition(" ")
@@ -320,19 +327,15 @@ def _ply_edges(path: str) -> list:
                 names[int(key)] = label.strip()
             else:
                 names[None] = words[2].strip()
-    vertex, edge = elements.get("vertex"), elements["edge"]
-    points = np.column_stack([_ply_column(vertex, axis) for axis in ("x", "y", "z")]).astype(float)
     v1, v2 = _ply_column(edge, "vertex1").astype(int), _ply_column(edge, "vertex2").astype(int)
     labels = _ply_column(edge, "label").astype(int) if "label" in edge["properties"] else None
-    workpiece = _FilePath(path).name
-    lines = []
     for k in range(len(v1)):
         if max(v1[k], v2[k]) >= len(points) or min(v1[k], v2[k]) < 0:
             raise InputError(f"PLY edge {k} uses vertex {max(v1[k], v2[k])}, but the file has {len(points)}",
                              file=path, hint="check the file's vertex numbers")
         name = names.get(int(labels[k]), workpiece) if labels is not None else names.get(None, workpiece)
-        lines.append((name, points[[v1[k], v2[k]]], Source(path, name, f"PLY edge {k}")))
-    return lines
+        scene.lines.append((name, points[[v1[k], v2[k]]], Source(path, name, f"PLY edge {k}")))
+    return scene
 
 
 def _ply_column(element, name: str) -> np.ndarray:

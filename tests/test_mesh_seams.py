@@ -400,3 +400,20 @@ def test_a_seam_is_split_where_it_passes_from_one_part_to_the_next(tmp_path):
     assert [len(p.segments) for p in program.paths] == [2, 2]
     parts = sorted(s.source.parts for s in segments)
     assert parts == [("BASE", "WEB A"), ("BASE", "WEB A"), ("BASE", "WEB B"), ("BASE", "WEB B")]
+
+
+def test_binary_ply_edges_with_a_label_property(tmp_path):
+    import struct
+
+    header = ("ply\nformat binary_little_endian 1.0\ncomment label 1 WELD 0 150 21.3 10 0\n"
+              "element vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+              "element face 1\nproperty list uchar int vertex_indices\n"
+              "element edge 2\nproperty int vertex1\nproperty int vertex2\nproperty uchar label\nend_header\n")
+    body = b"".join(struct.pack("<3f", *v) for v in [(0, 0, 0), (300, 0, 0), (0, 200, 0), (50, 100, 0), (250, 100, 0)])
+    body += struct.pack("<B3i", 3, 0, 1, 2) + struct.pack("<2iB", 3, 4, 1) + struct.pack("<2iB", 0, 2, 0)
+    file = tmp_path / "plate.ply"
+    file.write_bytes(header.encode("ascii") + body)
+    program = cad2robot.load(file)
+    (path,) = program.paths
+    assert mm(path.segments[0].points_m) == pytest.approx(np.array([[50, 100, 0], [250, 100, 0]]))
+    assert program.workpiece.layers["plate.ply"].entities == 1 and program.workpiece.faces_m.shape == (1, 3, 3)
