@@ -113,13 +113,19 @@ def _with_workpiece(program, file: str, drawing_mm_per_unit: float):
 
 
 def _check_seam_label(seams: SeamSettings, file: str) -> None:
-    """The label detected seams are welded with: given, and a weld label (type 0)."""
+    """The label detected seams are welded with (given, a weld label of type 0), and sane limits."""
     from .labels import parse_label
 
     if not seams.label:
         raise InputError("--detect-seams needs the WELD label to weld the seams with", file=file,
                          hint="give --label 'WELD 0 <current> <voltage> <speed> <zone>', or the cell's "
                               "[seams] default_label")
+    import math
+
+    if not (0 < seams.min_angle_rad <= seams.max_angle_rad < math.pi and seams.min_length_m >= 0
+            and seams.setback_m > 0 and 0 < seams.split_rad <= math.pi):
+        raise InputError(f"seam settings out of range: {seams}", file=file,
+                         hint="angles within 0..180 deg with min <= max, lengths 0 or more, a positive set-back")
     if not parse_label(seams.label, file=file).is_weld:
         raise InputError(f"the seam label {seams.label!r} is an arc-off label (type 1)", file=file,
                          layer=seams.label, hint="detected seams are welded: give a type 0 label")

@@ -300,6 +300,10 @@ def test_an_open_part_is_refused_naming_it(tmp_path):
 def test_detect_seams_needs_a_weld_label():
     with pytest.raises(InputError, match="needs the WELD label"):
         cad2robot.load(SAMPLES / "tjoint_plates.stl", detect_seams=True)
+    from importers.seams import SeamSettings
+
+    with pytest.raises(InputError, match="out of range"):
+        cad2robot.load(SAMPLES / "tjoint_plates.stl", seams=SeamSettings(LABEL, min_angle_rad=2.0, max_angle_rad=1.0))
     with pytest.raises(InputError, match="arc-off"):
         cad2robot.load(SAMPLES / "tjoint_plates.stl", detect_seams=True, label="WELD 1 0 0 100 0")
     cell = cad2robot.load_cell("irb1400", seams={"default_label": "WELD 0 200 24 9.5 8 0"})
