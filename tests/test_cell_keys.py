@@ -59,9 +59,13 @@ def test_the_documented_keys_are_exactly_the_loaders():
 LABEL = WeldLabel(0, 150.0, 21.3, None, 0.010, 0.0, "WELD 0 150 21.3 10 0")
 
 
-def weld_alone(curve, faces=None) -> WeldProgram:
+# the same weld with a wire feed (Arcware refuses a weld without one)
+WIRED = WeldLabel(0, 150.0, 21.3, 7.0, 0.010, 0.0, "WELD 0 150 21.3 7 10 0")
+
+
+def weld_alone(curve, faces=None, label=LABEL) -> WeldProgram:
     """One weld drawn alone (the planner generates its approach and retract), on optional faces (m)."""
-    seg = Segment(SegmentKind.WELD, LABEL, curve, curve.flatten(1e-5), Source("t.dxf", LABEL.text, "LINE", line=5))
+    seg = Segment(SegmentKind.WELD, label, curve, curve.flatten(1e-5), Source("t.dxf", label.text, "LINE", line=5))
     workpiece = Workpiece() if faces is None else Workpiece(faces_m=np.asarray(faces, dtype=float))
     return WeldProgram("t.dxf", "mm", (Path((seg,)),), workpiece)
 
@@ -83,6 +87,7 @@ def near_a_fillet() -> WeldProgram:
 @functools.lru_cache(maxsize=None)
 def program(sample: str):
     made = {"bare": lambda: weld_alone(Line([0.10, 0.10, 0.01], [0.20, 0.10, 0.01])), "kink": kinked,
+            "wired": lambda: weld_alone(Line([0.10, 0.10, 0.01], [0.20, 0.10, 0.01]), label=WIRED),
             "fillet": near_a_fillet}
     if sample in made:
         return made[sample]()
@@ -153,7 +158,7 @@ EFFECTS = {
     "sampling.air_acceleration_m_s2": ("irb1400", "book_linear_weld", None, 0.5, "plan"),
     "sampling.corner_deg": ("irb1400", "kink", None, 0.1, "plan"),
     "sampling.face_tolerance_mm": ("irb1400", "fillet", None, 2.0, "plan", {"collision": {"enabled": False}}),
-    "arc.flavour": ("irb1400", "book_linear_weld", None, "arcware", "program"),
+    "arc.flavour": ("irb140", "wired", None, "arcware", "program"),  # IRC5: S4C+ Arcware is refused
     "arc.arc_on_output": ("irb1400", "book_linear_weld", None, "doWeld", "program"),
     "arc.current_output": ("irb1400", "book_linear_weld", None, "aoAmps", "program"),
     "arc.voltage_output": ("irb1400", "book_linear_weld", None, "aoVolts", "program"),
