@@ -103,8 +103,21 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
     """
     from postprocessors.errors import EmitError
 
-    _, emitter = choose_target(planned.robot, target, force_target)
+    from postprocessors.errors import OptionError
+
+    chosen, emitter = choose_target(planned.robot, target, force_target)
     options = {key: value for key, value in (("name", name), ("main", main)) if value}
+    if options:  # a plug-in that is no `Emitter` may not take them: say so, do not crash
+        import inspect
+
+        try:
+            parameters = inspect.signature(emitter.emit).parameters
+        except (TypeError, ValueError):
+            parameters = {}
+        open_ended = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters.values())
+        for key in options:
+            if key not in parameters and not open_ended:
+                raise OptionError(f"target {chosen!r} takes no --{key}", hint=f"leave out --{key} for this target")
     files = emitter.emit(planned, simulate=simulate, **options)
     for name in files:
         if Path(name).name != name or name in ("", ".", ".."):

@@ -213,3 +213,22 @@ def test_the_cli_passes_name_and_main(plan_as_drawn, tmp_path, capsys):
     assert cli.main(["compile", drawing, "--robot", "hp6", "-o", str(tmp_path / "j"), "--name", "frame"]) == 2
     assert "is not a NX100 job name" in capsys.readouterr().err
     assert not (tmp_path / "j").exists()
+
+
+def test_a_plugin_that_takes_no_name_is_told_so(monkeypatch):
+    import cad2robot
+    from cad2robot import api
+
+    class Bare:
+        language = "rapid"
+
+        @staticmethod
+        def emit(planned, *, simulate=False):
+            return {"x.txt": b"x"}
+
+    monkeypatch.setattr(api, "choose_target", lambda robot, target=None, force=False: ("bare", Bare))
+    planned = fx.make_program("irb140")
+    assert cad2robot.emit(planned, "bare") == {"x.txt": b"x"}
+    with pytest.raises(OptionError, match="target 'bare' takes no --name") as caught:
+        cad2robot.emit(planned, "bare", name="frame")
+    assert caught.value.exit_code == 2
