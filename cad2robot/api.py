@@ -118,12 +118,25 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
     from compiler.errors import PlanningError
     from postprocessors.errors import EmitError
 
+    from postprocessors.errors import OptionError
+
     if not planned.report.planned or planned.report.failures:  # fail closed: never a program from a failed plan
         raise PlanningError(f"{planned.source_file}: the plan failed {len(planned.report.failures)} check(s); "
                             "no program can be made from it", failures=planned.report.failures,
                             hint="run `cad2robot check` for the list")
-    _, emitter = choose_target(planned.robot, target, force_target)
+    chosen, emitter = choose_target(planned.robot, target, force_target)
     options = {key: value for key, value in (("name", name), ("main", main)) if value}
+    if options:  # a plug-in that is no `Emitter` may not take them: say so, do not crash
+        import inspect
+
+        try:
+            parameters = inspect.signature(emitter.emit).parameters
+        except (TypeError, ValueError):
+            parameters = {}
+        open_ended = any(p.kind is inspect.Parameter.VAR_KEYWORD for p in parameters.values())
+        for key in options:
+            if key not in parameters and not open_ended:
+                raise OptionError(f"target {chosen!r} takes no --{key}", hint=f"leave out --{key} for this target")
     files = emitter.emit(planned, simulate=simulate, **options)
     for name in files:
         if Path(name).name != name or name in ("", ".", ".."):
