@@ -1,6 +1,7 @@
-MODULE tjoint_labelled
+MODULE MOD_tjoint_labelled
   ! tjoint_labelled from tjoint_labelled.obj, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id c6ee4cc7
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -15,10 +16,12 @@ MODULE tjoint_labelled
   CONST speeddata sp200:=[200,500,5000,1000];
   CONST speeddata sp8:=[8,500,5000,1000];
 
-  PROC main()
+  PROC tjoint_labelled()
     TPWrite "cad2robot: tjoint_labelled";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -37,6 +40,10 @@ MODULE tjoint_labelled
     MoveL p5, sp200, z10, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
   ENDPROC
 
   PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)

@@ -3,9 +3,10 @@
   LANGUAGE:ENGLISH
 %%%
 
-MODULE tube_frame
+MODULE MOD_tube_frame
   ! tube_frame from tube_frame.stl, written by cad2robot for irb1400 (ABB S4C+ RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id b2289844
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -211,10 +212,12 @@ MODULE tube_frame
   CONST speeddata sp50:=[50,500,5000,1000];
   CONST speeddata sp8:=[8,500,5000,1000];
 
-  PROC main()
+  PROC tube_frame()
     TPWrite "cad2robot: tube_frame";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -675,6 +678,10 @@ MODULE tube_frame
     MoveL p196, sp50, fine, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
   ENDPROC
 
   PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)

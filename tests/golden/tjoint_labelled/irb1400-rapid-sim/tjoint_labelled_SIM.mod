@@ -1,6 +1,7 @@
-MODULE tjoint_labelled
+MODULE MOD_tjoint_labelled_SIM
   ! tjoint_labelled from tjoint_labelled.obj, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 95718361
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
@@ -16,7 +17,7 @@ MODULE tjoint_labelled
   CONST speeddata sp200:=[200,500,5000,1000];
   CONST speeddata sp8:=[8,500,5000,1000];
 
-  PROC main()
+  PROC tjoint_labelled_SIM()
     TPWrite "SIMULATION, arc off: tjoint_labelled";
     ConfJ \On;
     ConfL \On;
