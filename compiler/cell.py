@@ -82,6 +82,10 @@ SCHEMA: dict[str, dict[str, Field]] = {
         "schedule_base": Field("int", 0, 9999),
     },
 }
+SCHEMA["weld"] = {  # what may be done to a weld the robot cannot make in one go
+    "allow_restarts": Field("bool"),
+    "restart_overlap_mm": Field("number", 0.0, 100.0),
+}
 SCHEMA["collision"] = {
     "enabled": Field("bool"),
     "nozzle_exempt_mm": Field("number", 0.0, 100.0),
@@ -366,6 +370,8 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
         time_step_s=g("sampling", "time_step_ms", s.time_step_s * 1e3) * 1e-3,
         corner_rad=deg_to_rad(g("sampling", "corner_deg", s.corner_rad / DEG)),
         face_tolerance_m=mm_to_m(g("sampling", "face_tolerance_mm", s.face_tolerance_m / MM)),
+        allow_restarts=bool(g("weld", "allow_restarts", s.allow_restarts)),
+        restart_overlap_m=mm_to_m(g("weld", "restart_overlap_mm", s.restart_overlap_m / MM)),
     )
     collision = CollisionSettings(
         enabled=bool(g("collision", "enabled", True)),

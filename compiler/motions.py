@@ -5,6 +5,7 @@ Joint moves (home, transits) are timed by TOPP-RA; runs of linear/circular piece
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import dataclass, field
@@ -54,9 +55,11 @@ def joint_move_ends(cell, paths, solutions) -> list[tuple[Target, Target, str, i
     return out
 
 
-def build_motions(cell, paths, solutions, stats: dict, transits=None) -> tuple[list[Motion], list[Block]]:
+def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None) -> tuple[list[Motion], list[Block]]:
     """Every motion in program order (home, then per path its transit and pieces, then home) and the
-    timing blocks between stops. `transits` (compiler.transits) give the via targets of each joint move."""
+    timing blocks between stops. `transits` (compiler.transits) give the via targets of each joint move;
+    `notes` (path index -> text: the part of a weld split by restarts, compiler.restarts) go into the
+    comment of the path's first weld motion."""
     robot, settings = cell.robot, cell.settings
     motions: list[Motion] = []
     blocks: list[Block] = []
@@ -104,6 +107,8 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None) -> tuple[l
         breaks = set(np.flatnonzero(np.abs(np.diff(cand.phi, 2)) > 1e-9) + 1) if len(cand.phi) > 2 else set()
         run: list[int] = []
         piece_targets: dict[int, list[tuple[int, int]]] = {}  # piece -> (motion id, local sample) of its targets
+        note = (notes or {}).get(pi)
+        first_weld = len(motions)
         for j, pc in enumerate(pm.pieces):
             g0 = pm.start[j]
             speed = solution.speeds[j]
@@ -152,6 +157,10 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None) -> tuple[l
                 run = []
         if run:
             blocks.append(_run_block(pm, solution, run, piece_targets, settings))
+        if note is not None:
+            welding = [k for k in range(first_weld, len(motions)) if motions[k].arc_on]
+            if welding:
+                motions[welding[0]] = dataclasses.replace(motions[welding[0]], note=note)
         q_prev = q[-1]
     vias(None)
     motions.append(Motion(MotionKind.ABS_JOINT, Role.HOME, home, JOINT_MOVE_TCP_SPEED_M_S, 0.0, False,

@@ -188,15 +188,24 @@ def build_path(index: int, path: Path, program: WeldProgram, settings: PlanSetti
     welds = [pc for pc in drawn if pc.arc_on] or drawn  # a path without welds: every piece leads
     # which side of a face the torch works from, where the faces leave it open: the side the
     # drawn approach comes from (or the escape leaves to), else the side facing the robot
+    # (the side is decided where the path starts, or ends for a drawn escape, and held along it)
+    drawn_side, backwards = False, False
     if path.has_approach and len(drawn) > 1:
-        hint = path.segments[0].curve.start - welds[0].p[0]
+        hint, drawn_side = path.segments[0].curve.start - welds[0].p[0], True
     elif path.has_escape and len(drawn) > 1:
-        hint = path.segments[-1].curve.end - welds[-1].p[-1]
+        hint, drawn_side, backwards = path.segments[-1].curve.end - welds[-1].p[-1], True, True
     else:
         hint = side_hint - welds[0].p.mean(0) if welds else side_hint
+    order = welds[::-1] if backwards else welds
+    p_all = np.concatenate([pc.p[::-1] if backwards else pc.p for pc in order])
+    t_all = np.concatenate([pc.tangent[::-1] if backwards else pc.tangent for pc in order])
+    refs, _ = reference_directions(p_all, t_all, faces, settings.face_tolerance_m, hint, drawn_side=drawn_side)
+    if backwards:
+        refs = refs[::-1]
     frame_checks = constraints.stage(constraints.FRAMES)
+    at = 0
     for pc in welds:
-        ref, _ = reference_directions(pc.p, pc.tangent, faces, settings.face_tolerance_m, hint)
+        ref, at = refs[at : at + len(pc.p)], at + len(pc.p)
         pc.R, sine = torch_frames(pc.tangent, ref, settings.work_angle_rad, settings.travel_angle_rad)
         ctx = constraints.FramesContext(settings, sine)
         for check in frame_checks:

@@ -7,6 +7,7 @@ every failure of the constraint table (compiler/constraints/).
 
 from __future__ import annotations
 
+import dataclasses
 import time
 
 import numpy as np
@@ -16,8 +17,9 @@ from compiler.errors import PlanningError
 from compiler.motions import build_motions, joint_move_ends
 from compiler.path import build_path
 from compiler.program import Cell, PlannedProgram
-from compiler.records import PlanReport
+from compiler.records import PlanReport, RestartReport
 from compiler.report import build_report
+from compiler.restarts import split_where_needed
 from compiler.search import choose_configurations
 from compiler.trajectory import check_trajectory, sample_trajectory
 from compiler.transits import plan_transits
@@ -44,6 +46,16 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     stats["samples"] = sum(len(pm.samples.s) for pm in paths)
     scene = build_scene(cell, program)
     solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
+    restarts: tuple[RestartReport, ...] = ()
+    notes: dict[int, str] = {}
+    if failures and settings.allow_restarts:
+        split = split_where_needed(program, paths, solutions, failures, cell, scene, stats, side_hint)
+        if split is not None:
+            program, restarts, notes = split
+            t0 = time.perf_counter()
+            paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+            stats["paths_s"] += time.perf_counter() - t0
+            solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
     if progress is not None:
         progress(len(paths), len(paths), "timing")
     if failures:
@@ -55,7 +67,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     if failures:
         raise _planning_error(cell, failures)
     t0, toppra_before = time.perf_counter(), stats["toppra_s"]
-    motions, blocks = build_motions(cell, paths, solutions, stats, transits)
+    motions, blocks = build_motions(cell, paths, solutions, stats, transits, notes=notes)
     t1 = time.perf_counter()
     stats["motions_s"] += t1 - t0 - (stats["toppra_s"] - toppra_before)
     trajectory, timeline = sample_trajectory(blocks, settings.time_step_s)
@@ -65,6 +77,8 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     if traj_failures:
         raise _planning_error(cell, traj_failures)
     report = build_report(cell, motions, paths, solutions, blocks, timeline)
+    if restarts:
+        report = dataclasses.replace(report, restarts=restarts)
     stats["report_s"] += time.perf_counter() - t2
     stats["total_s"] = time.perf_counter() - t_start
     name = program.source_file.replace("\\", "/").rsplit("/", 1)[-1].rsplit(".", 1)[0]

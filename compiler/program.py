@@ -153,6 +153,7 @@ class Motion:
     path_index: int | None = None
     segment_index: int | None = None
     joint_speed_fraction: float | None = None  # for JOINT moves: share of the joint speed limits
+    note: str | None = None  # said in the program's comment (a restart: which part of the drawn weld this is)
 
 
 @dataclass(frozen=True, eq=False)

@@ -86,6 +86,22 @@ class JointMoveReport:
 
 
 @dataclass(frozen=True)
+class RestartReport:
+    """A drawn weld path no single configuration could make, welded in parts with restarts between them."""
+
+    path: int  # 1-based number of the drawn path
+    parts: tuple[int, ...]  # 1-based numbers of the planned paths that weld it, in order
+    restarts_mm: tuple[float, ...]  # where each later part starts along the drawn path's welds
+    overlap_mm: float  # each later part starts this far back over the bead before it
+    reason: str  # why it was split: the first failure of the whole path
+    message: str  # one line for `check`
+
+    def to_dict(self) -> dict:
+        return {"path": self.path, "parts": list(self.parts), "restarts_mm": list(self.restarts_mm),
+                "overlap_mm": self.overlap_mm, "reason": self.reason, "message": self.message}
+
+
+@dataclass(frozen=True)
 class PlanReport:
     """report.json (docs/planner.md): times, every segment, the joint moves and every failure."""
 
@@ -98,6 +114,7 @@ class PlanReport:
     joint_moves: tuple[JointMoveReport, ...] = ()
     failures: tuple[Failure, ...] = ()
     planned: bool = field(default=True, compare=False)  # False: planning stopped at a failure
+    restarts: tuple[RestartReport, ...] = ()  # drawn paths split into parts (cell [weld] allow_restarts)
 
     def to_dict(self) -> dict:
         out = {"robot": self.robot, "cell": self.cell, "cycle_time_s": self.cycle_time_s, "weld_time_s": self.weld_time_s,
@@ -107,4 +124,5 @@ class PlanReport:
             out["joint_moves_toppra_s"] = round(sum(j.duration_s for j in self.joint_moves), 4)
             out["joint_moves_quintic_s"] = round(sum(j.quintic_s for j in self.joint_moves), 4)
         out["failures"] = [f.to_dict() for f in self.failures]
+        out["restarts"] = [r.to_dict() for r in self.restarts]
         return out

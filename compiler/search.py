@@ -93,6 +93,7 @@ def unwrap_wrist(q: np.ndarray, limits: np.ndarray, q_ref=None, margin: float = 
 
 
 _TURN = np.array([0.0, 0.0, 0.0, 1.0, 0.0, 1.0]) * 2 * math.pi
+_NO_WRAP = np.array([0, 1, 2, 4])  # axes whose IK angle is their position (4 and 6 go round by whole turns)
 
 
 def _joint_steps(qa: np.ndarray, qb: np.ndarray) -> np.ndarray:
@@ -225,7 +226,11 @@ def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, st
         steps = np.nan_to_num(steps, nan=np.inf)
         needed = (steps * rate[:, None, None, None] / vlim).max(axis=-1)
         still = steps.max(axis=-1) <= allowed[:, None, None]
-        ok = np.where(moving[:, None, None], needed <= 1.0, still)
+        # IK gives every axis within one turn: an axis that does not wrap (1, 2, 3, 5) seen more than
+        # half a turn away at the next knot went round through +-180 deg, which it cannot (at a slow
+        # weld speed the half turn would otherwise pass the speed rule)
+        whole = steps[..., _NO_WRAP].max(axis=-1) <= math.pi
+        ok = np.where(moving[:, None, None], (needed <= 1.0) & whole, still)
         # the turns k_to - shift -> k_to are contiguous ranges: slices (views), not index arrays
         lo, hi = max(0, shift), min(k_n, k_n + shift)
         ok_by_shift[shift] = (slice(lo, hi), slice(lo - shift, hi - shift), np.arange(lo - shift, hi - shift)[:, None],

@@ -71,6 +71,8 @@ class PlanSettings:
     time_step_s: float = 0.004  # output trajectory step
     corner_rad: float = 1.0 * DEG  # tangent jump above which the TCP stops and the torch reorients
     face_tolerance_m: float = 0.0005  # a workpiece face within this of the seam is next to it
+    allow_restarts: bool = False  # a weld no one configuration can make may be split, with a restart between parts
+    restart_overlap_m: float = 0.010  # a restarted part begins this far back over the bead already laid
     # constraint name -> its threshold in SI (each constraint declares its cell key and default)
     thresholds: Mapping[str, float] = field(default_factory=lambda: default_thresholds())
 

@@ -112,17 +112,33 @@ def _side(points: np.ndarray, origin: np.ndarray, direction: np.ndarray, tol: fl
     return 0.0
 
 
-def reference_directions(points, tangents, faces, tolerance: float, side_hint=None):
+ROOM_REACH = 2.0  # m: the room test looks this far for workpiece faces in the way
+ROOM_CLEAR = 0.002  # m: the room test starts this far out of the fillet (off both faces)
+SAME_SIDE = 0.5  # continuity keeps the welded side when one option is this much nearer (dot) the last one
+
+
+def reference_directions(points, tangents, faces, tolerance: float, side_hint=None, *, drawn_side: bool = False):
     """Torch reference direction (into the work) at each sample, and whether faces gave it.
 
     Faces next to the seam (within `tolerance`) are grouped into planes. With two planes (a fillet
     or corner joint) each normal is turned towards the other face, and the torch points along the
     negative bisector of the two: into the fillet. With one plane the torch is normal to it. A face
-    the seam runs across (a plate under a thin wall) leaves its side open; then the side that
-    `side_hint` (a direction in the work-object frame: towards the drawn approach, or the robot)
-    points to is welded. Without faces: the work object's -Z.
+    the seam runs across (a plate under a wall) leaves the welded side open; then
+
+    - along the seam the side holds: where the faces next to the seam change (the facets of a pipe
+      standing on a plate), the option nearest the last sample's reference is taken, so the torch
+      never jumps through the wall;
+    - where the side is decided (the first stretch, or after a corner where no option is nearer
+      the last), a drawn approach or escape (`drawn_side`: `side_hint` points towards it) decides;
+      else the side with more room: a ray from the fillet along the welded side of the larger
+      face finds the workpiece again inside a closed wall (a pipe, a box) and not outside it; else
+      the side that `side_hint` (towards the robot) points to.
+
+    Without faces: the work object's -Z. The samples are taken in order (one seam, or the welds of
+    one path one after the other: the side carries over from one to the next).
     """
     points = np.asarray(points, dtype=float)
+    tangents = np.asarray(tangents, dtype=float)
     n = len(points)
     out = np.tile(DOWN, (n, 1))
     from_faces = np.zeros(n, dtype=bool)
@@ -142,21 +158,119 @@ def reference_directions(points, tangents, faces, tolerance: float, side_hint=No
         return out, from_faces
     adjacent = _closest_on_triangles(points, cand) <= tolerance
     hint = None if side_hint is None else np.asarray(side_hint, dtype=float)
-    patterns, inverse = np.unique(adjacent, axis=0, return_inverse=True)
-    inverse = np.asarray(inverse).reshape(-1)
-    for k, pattern in enumerate(patterns):
+    room = _RoomTest(faces)
+    # stretches of samples next to the same faces, in seam order
+    edges = np.flatnonzero(np.any(adjacent[1:] != adjacent[:-1], axis=1)) + 1
+    bounds = zip(np.concatenate([[0], edges]), np.concatenate([edges, [n]]))
+    options_of: dict[bytes, tuple] = {}
+    last = None
+    for a, b in bounds:
+        pattern = adjacent[a]
         if not pattern.any():
             continue
-        rows = np.flatnonzero(inverse == k)
-        i0 = rows[len(rows) // 2]
-        ref = _pattern_reference(points[i0], tangents[i0], cand[pattern], normals[pattern], tolerance, hint)
-        if ref is not None:
-            out[rows] = ref
-            from_faces[rows] = True
+        key = pattern.tobytes()
+        i0 = (a + b - 1) // 2
+        if key not in options_of:
+            options_of[key] = _pattern_options(points[i0], tangents[i0], cand[pattern], normals[pattern], tolerance, hint)
+        options, by_hint, planes = options_of[key]
+        if not options:
+            continue
+        if len(options) == 1:
+            chosen = options[0]
+        else:
+            chosen = _keep_side(options, last, tangents[a])
+            if chosen is None:
+                chosen = (options[by_hint] if drawn_side else
+                          room.choose(points[i0], tangents[i0], options, planes, options[by_hint]))
+        out[a:b] = _bisectors(chosen, tangents[a:b])
+        from_faces[a:b] = True
+        last = out[b - 1]
     return out, from_faces
 
 
-def _pattern_reference(p, t, tris, normals, tol, hint):
+def _bisectors(normals, tangents) -> np.ndarray:
+    """The torch reference at each sample from the oriented normals of the faces next to it.
+
+    Each normal is first made perpendicular to the seam's tangent there: a seam that is a true arc
+    along a faceted wall (a pipe drawn as flat facets) then gets the wall's smooth normal, not a jump
+    at every facet edge; a seam along a flat face is unchanged (its tangent lies in the face).
+    """
+    total = np.zeros_like(tangents)
+    for normal in normals:
+        n = normal - (tangents @ normal)[:, None] * tangents
+        length = np.linalg.norm(n, axis=1, keepdims=True)
+        total += np.where(length > 1e-6, n / np.maximum(length, 1e-12), normal)
+    return -total / np.maximum(np.linalg.norm(total, axis=1, keepdims=True), _EPS)
+
+
+def _keep_side(options, last, tangent):
+    """The option nearest the last reference when it is clearly nearer than every other, else None."""
+    if last is None:
+        return None
+    dots = np.array([_bisectors(o, tangent[None])[0] @ last for o in options])
+    order = np.argsort(-dots)
+    if dots[order[0]] - dots[order[1]] < SAME_SIDE:
+        return None
+    return options[order[0]]
+
+
+class _RoomTest:
+    """Which welded side has room: the distance along a ray from the fillet to the next workpiece face."""
+
+    def __init__(self, faces):
+        self.faces = faces
+        self.lo, self.hi = faces.min(1), faces.max(1)
+
+    def choose(self, p, t, options, planes, fallback):
+        rooms = [self.free(p, _bisectors(o, t[None])[0], planes) for o in options]
+        best = max(rooms)
+        winners = [o for o, r in zip(options, rooms) if r > best - 1e-3]
+        if len(winners) == len(options):
+            return fallback  # as much room everywhere (a free-standing wall): nothing to tell
+        return winners[0] if len(winners) == 1 or not any(w is fallback for w in winners) else fallback
+
+    def free(self, p, ref, planes) -> float:
+        """Distance from the fillet, along the larger face towards the torch side, to a face in the way."""
+        back = -ref
+        direction = back
+        if len(planes) > 1:
+            normal = planes[0][0]  # the larger face: the ray runs along it, away from the other
+            direction = back - (back @ normal) * normal
+            if np.linalg.norm(direction) < 1e-9:
+                direction = back
+        direction = direction / np.linalg.norm(direction)
+        origin = p + ROOM_CLEAR * back
+        end = origin + ROOM_REACH * direction
+        box = np.all((self.hi >= np.minimum(origin, end) - 1e-9) & (self.lo <= np.maximum(origin, end) + 1e-9), axis=1)
+        hit = _ray_hits(origin, direction, self.faces[box])
+        return float(min(hit, ROOM_REACH))
+
+
+def _ray_hits(origin, direction, tri) -> float:
+    """Distance along a ray (unit direction) to the nearest triangle it crosses (Moller-Trumbore), inf if none."""
+    if len(tri) == 0:
+        return math.inf
+    e1, e2 = tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0]
+    pvec = np.cross(direction, e2)
+    det = np.einsum("ij,ij->i", e1, pvec)
+    ok = np.abs(det) > 1e-15
+    inv = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    tvec = origin - tri[:, 0]
+    u = np.einsum("ij,ij->i", tvec, pvec) * inv
+    qvec = np.cross(tvec, e1)
+    v = (qvec @ direction) * inv
+    t = np.einsum("ij,ij->i", e2, qvec) * inv
+    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 1e-9)
+    return float(t[hit].min()) if hit.any() else math.inf
+
+
+def _pattern_options(p, t, tris, normals, tol, hint):
+    """(the oriented normals each allowed side gives, the one `hint` picks, the planes) at one seam point.
+
+    Each option is a tuple of the normals of the faces next to the seam, each pointing out of the
+    material towards the torch (the reference is minus their bisector). One option when the faces
+    decide the side; two (or four) when a face the seam runs across leaves it open.
+    """
     groups: list[list[int]] = []
     for i, normal in enumerate(normals):
         for g in groups:
@@ -175,27 +289,31 @@ def _pattern_reference(p, t, tris, normals, tol, hint):
         side = _side(tris[g].reshape(-1, 3), p, inward, tol)
         planes.append((normal, side * inward if side else None, sum(_area(tris[i]) for i in g)))
     if not planes:
-        return None
+        return [], 0, planes
     if len(planes) == 1:
         normal = planes[0][0]
         up = -DOWN if hint is None else -DOWN + 1e-3 * hint
-        return -normal if normal @ up >= 0 else normal
+        picked = -normal if normal @ up >= 0 else normal
+        if abs(normal @ DOWN) > 1e-3:
+            return [(-picked,)], 0, planes  # a plate: from above
+        return [(-picked,), (picked,)], 0, planes  # a wall alone: either side
     planes.sort(key=lambda item: -item[2])
     (na, da, _), (nb, db, _) = planes[0], planes[1]
     if db is not None:
         na = na if na @ db > 0 else -na
     if da is not None:
         nb = nb if nb @ da > 0 else -nb
+    picked_a, picked_b = na, nb
     if hint is not None:
         if db is None:
-            na = na if na @ hint >= 0 else -na
+            picked_a = na if na @ hint >= 0 else -na
         if da is None:
-            nb = nb if nb @ hint >= 0 else -nb
-    bisector = na + nb
-    norm = np.linalg.norm(bisector)
-    if norm < 1e-6:
-        return None
-    return -bisector / norm
+            picked_b = nb if nb @ hint >= 0 else -nb
+    signs_a = (1.0,) if db is not None else (1.0, -1.0)
+    signs_b = (1.0,) if da is not None else (1.0, -1.0)
+    # the planes are more than 2 deg apart, so no pair of the normals cancels
+    options = [(sa * picked_a, sb * picked_b) for sa in signs_a for sb in signs_b]
+    return options, 0, planes
 
 
 def _area(tri) -> float:

@@ -294,6 +294,8 @@ class Emitter:
             words.append("cell home position")
         else:
             words.append("made by the planner")
+        if motion.note:
+            words.append(f"({motion.note})")
         return " ".join(words)
 
     def header_comments(self) -> list[str]:

@@ -81,3 +81,52 @@ def test_slerp_frames_steps_and_ends():
     frames = slerp_frames(Ra, Rb, math.radians(1.0))
     assert len(frames) == 91 and np.allclose(frames[0], Ra) and np.allclose(frames[-1], Rb)
     assert np.allclose(frames[45][:, 0], [math.sqrt(0.5), math.sqrt(0.5), 0.0])
+
+
+def faceted_pipe(radius, height, facets, centre=(0.0, 0.0)):
+    """Triangles of a pipe standing on z = 0 (no caps), facet k spanning angles k and k + 1 of `facets`."""
+    tris = []
+    for k in range(facets):
+        a0, a1 = 2 * math.pi * k / facets, 2 * math.pi * (k + 1) / facets
+        p0 = [centre[0] + radius * math.cos(a0), centre[1] + radius * math.sin(a0)]
+        p1 = [centre[0] + radius * math.cos(a1), centre[1] + radius * math.sin(a1)]
+        tris += [[p0 + [0.0], p1 + [0.0], p1 + [height]], [p0 + [0.0], p1 + [height], p0 + [height]]]
+    return tris
+
+
+PLATE = [[[-0.2, -0.2, 0.0], [0.2, -0.2, 0.0], [0.2, 0.2, 0.0]], [[-0.2, -0.2, 0.0], [0.2, 0.2, 0.0], [-0.2, 0.2, 0.0]]]
+
+
+@pytest.mark.parametrize("hint", [[1.0, 0.0, 0.0], [-1.0, 0.3, 0.0], [0.0, -1.0, 0.5]])
+def test_a_fillet_around_a_pipe_is_welded_from_outside_all_the_way_round(hint):
+    # a full circle on the plate around a 24-facet pipe (r = 40 mm, 100 mm high): the plate runs on
+    # both sides of the seam, so the faces leave the side open; whatever the hint says, the torch is
+    # outside (inside the pipe a ray finds the opposite wall) and keeps that side round the circle
+    r, facets = 0.04, 24
+    faces = np.array(PLATE + faceted_pipe(r, 0.1, facets), float)
+    u = np.linspace(0.0, 2 * math.pi, 721)[:-1]
+    p = np.stack([r * np.cos(u), r * np.sin(u), np.zeros_like(u)], axis=1)
+    t = np.stack([-np.sin(u), np.cos(u), np.zeros_like(u)], axis=1)
+    ref, from_faces = reference_directions(p, t, faces, 5e-4, side_hint=hint)
+    assert from_faces.all()
+    # hand value: into the fillet between the plate (normal +z) and the pipe's wall, whose facets'
+    # normals made perpendicular to the seam's tangent are the round pipe's: radial at every sample,
+    # so the torch points down and in, -(radial + z) / sqrt(2), with no jump at the facet edges
+    expected = -np.stack([np.cos(u), np.sin(u), np.ones_like(u)], axis=1) / math.sqrt(2)
+    assert np.allclose(ref, expected, atol=1e-9)
+    radial = p / r
+    assert (np.einsum("ij,ij->i", ref, radial) < -0.6).all()  # never from inside the pipe
+
+
+def test_a_drawn_approach_inside_a_closed_wall_is_kept():
+    # the same pipe, but the welder drew the approach inside it: a drawn side outranks the room test
+    r = 0.04
+    faces = np.array(PLATE + faceted_pipe(r, 0.1, 24), float)
+    u = np.linspace(0.1, 1.0, 50)
+    p = np.stack([r * np.cos(u), r * np.sin(u), np.zeros_like(u)], axis=1)
+    t = np.stack([-np.sin(u), np.cos(u), np.zeros_like(u)], axis=1)
+    inward = -p[0] / r
+    ref, _ = reference_directions(p, t, faces, 5e-4, side_hint=inward, drawn_side=True)
+    assert (np.einsum("ij,ij->i", ref, p / r) > 0.6).all()
+    ref, _ = reference_directions(p, t, faces, 5e-4, side_hint=inward)  # only the robot's side: outside
+    assert (np.einsum("ij,ij->i", ref, p / r) < -0.6).all()

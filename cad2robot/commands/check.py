@@ -38,6 +38,8 @@ def run(args) -> int:
               file=sys.stderr)
         return error.exit_code
     progress.close()
+    for restart in planned.report.restarts:
+        print("RESTART " + restart.message)
     print(segment_table(planned.report))
     if args.report:
         write_report(args.report, planned.report)
