@@ -19,7 +19,7 @@ from compiler.path import build_path
 from compiler.program import Cell, PlannedProgram
 from compiler.records import PlanReport, RestartReport
 from compiler.report import build_report
-from compiler.restarts import split_where_needed
+from compiler.restarts import can_split, split_where_needed
 from compiler.search import choose_configurations
 from compiler.trajectory import check_trajectory, sample_trajectory
 from compiler.transits import plan_transits
@@ -59,13 +59,15 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     if progress is not None:
         progress(len(paths), len(paths), "timing")
     if failures:
-        raise _planning_error(cell, failures)
+        splittable = not settings.allow_restarts and any(
+            solution is None and not pm.failures and can_split(pm.path) for pm, solution in zip(paths, solutions))
+        raise _planning_error(cell, failures, restarts, splittable)
 
     t0 = time.perf_counter()
     transits, failures = plan_transits(cell, scene, program, joint_move_ends(cell, paths, solutions))
     stats["transits_s"] += time.perf_counter() - t0
     if failures:
-        raise _planning_error(cell, failures)
+        raise _planning_error(cell, failures, restarts)
     t0, toppra_before = time.perf_counter(), stats["toppra_s"]
     motions, blocks = build_motions(cell, paths, solutions, stats, transits, notes=notes)
     t1 = time.perf_counter()
@@ -75,7 +77,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     t2 = time.perf_counter()
     stats["trajectory_s"] += t2 - t1
     if traj_failures:
-        raise _planning_error(cell, traj_failures)
+        raise _planning_error(cell, traj_failures, restarts)
     report = build_report(cell, motions, paths, solutions, blocks, timeline)
     if restarts:
         report = dataclasses.replace(report, restarts=restarts)
@@ -86,9 +88,13 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
                           trajectory=trajectory, report=report, weld_program=program, stats=stats)
 
 
-def _planning_error(cell, failures) -> PlanningError:
+def _planning_error(cell, failures, restarts=(), splittable=False) -> PlanningError:
     count = len(failures)
     more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
+    # a weld that no one configuration makes may plan in parts, if the process allows restarts
+    offer = ("a path that fails may plan in parts with restarts if the cell allows them "
+             "([weld] allow_restarts = true)") if splittable else None
     return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
-                         failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
-                                                              failures=tuple(failures), planned=False))
+                         hint=offer, failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
+                                                              failures=tuple(failures), planned=False,
+                                                              restarts=tuple(restarts)))

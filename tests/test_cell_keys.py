@@ -80,10 +80,17 @@ def near_a_fillet() -> WeldProgram:
     return weld_alone(Line([0.10, 0.099, 0.001], [0.20, 0.099, 0.001]), plate + web)
 
 
+def pipe_circle() -> WeldProgram:
+    """The pipe sample's foot welded all round (a full circle): no one configuration of the IRB 1400 makes it."""
+    from test_pipe_fillet import full_circle
+
+    return full_circle()
+
+
 @functools.lru_cache(maxsize=None)
 def program(sample: str):
     made = {"bare": lambda: weld_alone(Line([0.10, 0.10, 0.01], [0.20, 0.10, 0.01])), "kink": kinked,
-            "fillet": near_a_fillet}
+            "fillet": near_a_fillet, "pipe_circle": pipe_circle}
     if sample in made:
         return made[sample]()
     return cad2robot.load(REPO / "samples" / f"{sample}.dxf")
@@ -108,7 +115,7 @@ def baseline(robot: str, sample: str, target: str | None, extra: dict):
 FAR = {"wobj": {"origin_mm": [1050.0, -350.0, 200.0]}}
 # key -> (robot, sample, target, new value in file units, what must change[, other sections for both runs])
 # "program": the emitted text; "plan": trajectory or report; "fails:<check>": the plan is refused by it;
-# "robot": the cell's robot limits
+# "plans": a plan refused by default is made; "robot": the cell's robot limits
 EFFECTS = {
     "robot": ("irb140", "book_linear_weld", None, None, "robot"),
     "name": ("irb1400", "book_linear_weld", None, "my cell", "plan"),
@@ -159,6 +166,8 @@ EFFECTS = {
     "arc.arc_ok_input": ("irb1400", "book_linear_weld", None, "diArcOk", "program"),
     "arc.schedule_base": ("irb1500", "book_linear_weld", None, 5, "program"),
     "targets.inform.pl_mm": ("hp6", "book_linear_weld", None, [5.0, 10.0, 20.0, 40.0, 80.0, 160.0, 320.0, 640.0], "program"),
+    "weld.allow_restarts": ("irb1400", "pipe_circle", None, True, "plans"),
+    "weld.restart_overlap_mm": ("irb1400", "pipe_circle", None, 20.0, "plan", {"weld": {"allow_restarts": True}}),
     "collision.enabled": ("irb1400", "book_linear_weld", None, False, "plan"),
     "collision.torch_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:torch_clearance"),
     "collision.link_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:link_clearance"),
@@ -212,6 +221,8 @@ def test_the_key_takes_effect(key, tmp_path):
     elif effect == "program":
         assert new[0] != "failed", new
         assert new[0] != base[0]
+    elif effect == "plans":
+        assert base[0] == "failed" and new[0] != "failed", new
     else:
         assert new[0] != "failed", new
         assert (new[1], new[2]) != (base[1], base[2])

@@ -81,7 +81,7 @@ def test_tagged_entities_know_their_line_and_handle(name):
     lines = dxf.text().split("\n")
     for tag, line in dxf.lines.items():
         assert lines[line - 1] == "  0"
-        assert lines[line] in {"LINE", "ARC", "SPLINE", "INSERT", "LWPOLYLINE", "3DFACE"}
+        assert lines[line] in {"LINE", "ARC", "CIRCLE", "SPLINE", "INSERT", "LWPOLYLINE", "3DFACE"}
         assert lines[line + 1 : line + 3] == ["  5", dxf.handles[tag]]
 
 
@@ -277,3 +277,22 @@ def test_spline_welded_against_its_drawing_direction(tmp_path):
     # travel runs from the end: tangents point the other way than the drawn spline's
     drawn_tangent_at_end = oracle.derivative()(2.0)
     assert np.dot(weld.curve.derivative(np.array([0.0]))[0], drawn_tangent_at_end) < 0
+
+
+@needs_reader
+def test_pipe_on_plate():
+    program = load(SAMPLES / "pipe_on_plate.dxf")
+    (path,) = program.paths
+    (weld,) = path.segments
+    assert weld.kind is W and weld.label.speed_m_s == pytest.approx(0.006) and weld.label.current_a == 150.0
+    # the far half of the pipe's foot, counter-clockwise from angle 0: (190, 150, 10) to (110, 150, 10)
+    assert mm(weld.start) == pytest.approx([190.0, 150.0, 10.0]) and mm(weld.end) == pytest.approx([110.0, 150.0, 10.0])
+    assert weld.length_m * 1000.0 == pytest.approx(40.0 * math.pi)
+    assert mm(weld.curve.evaluate([0.5])[0]) == pytest.approx([150.0, 190.0, 10.0])
+    # 24 facets (2 triangles each) standing on the plate, their corners on the 40 mm circle
+    pipe = program.workpiece.layers["PIPE"]
+    assert pipe.faces == 48 and pipe.entities == 1  # and the top rim, a CIRCLE
+    corners = mm(program.workpiece.faces_m.reshape(-1, 3))
+    on_pipe = np.abs(np.linalg.norm(corners[:, :2] - [150.0, 150.0], axis=1) - 40.0) < 1e-9
+    assert on_pipe.sum() == 48 * 3
+    assert set(np.round(corners[on_pipe, 2], 9)) == {10.0, 130.0}

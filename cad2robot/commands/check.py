@@ -30,11 +30,14 @@ def run(args) -> int:
         planned = plan(program, cell, progress=progress)
     except PlanningError as error:
         progress.close()
+        for restart in getattr(error.report, "restarts", ()):
+            print("RESTART " + restart.message)
         for line in failure_lines(error):
             print(line)
         if args.report and getattr(error, "report", None) is not None:
             write_report(args.report, error.report)
-        print(f"cad2robot check: {len(error.failures)} check(s) failed; no program can be made from this plan",
+        offer = f" ({error.hint})" if error.failures and error.hint else ""
+        print(f"cad2robot check: {len(error.failures)} check(s) failed; no program can be made from this plan{offer}",
               file=sys.stderr)
         return error.exit_code
     progress.close()

@@ -109,6 +109,10 @@ class DxfWriter:
                 (100, "AcDbArc"), (50, start_deg), (51, end_deg)]
         self._add("ARC", layer, body, tag)
 
+    def circle(self, layer, center_ocs, radius, normal=(0.0, 0.0, 1.0), tag=None):
+        body = [(100, "AcDbCircle"), *_point(10, center_ocs), (40, radius), *_point(210, normal)]
+        self._add("CIRCLE", layer, body, tag)
+
     def lwpolyline(self, layer, points_ocs, *, closed=False, elevation=0.0, normal=(0.0, 0.0, 1.0), bulges=None, tag=None):
         body = [(100, "AcDbPolyline"), (90, len(points_ocs)), (70, 1 if closed else 0), (38, elevation)]
         for k, (x, y) in enumerate(points_ocs):

@@ -181,10 +181,42 @@ def insert_weld_groups() -> DxfWriter:
     return dxf
 
 
+PIPE_CENTRE = (150.0, 150.0)  # mm, on the plate's top face z = 10
+PIPE_RADIUS = 40.0
+PIPE_HEIGHT = 120.0
+PIPE_FACETS = 24
+PIPE_SEAM = "WELD 0 150 21 6 0"
+
+
+def pipe_on_plate() -> DxfWriter:
+    """A pipe (80 mm across, 120 mm high) standing on a 300 x 300 x 10 plate, welded to it by a fillet
+    round the far half of its foot.
+
+    The pipe is drawn as CAD programs draw a cylinder: 24 flat 3DFACEs, with its rims as CIRCLEs. The
+    seam is an ARC of the pipe's radius on the plate's top face, from 0 to 180 deg (counter-clockwise
+    seen from above), with no approach or escape drawn: the planner makes them along the torch axis.
+    """
+    dxf = DxfWriter("mm")
+    dxf.layer("PLATE", 5)
+    dxf.layer("PIPE", 3)
+    box_edges(dxf, "PLATE", (0.0, 0.0, 0.0), (300.0, 300.0, 10.0))
+    box_top_and_sides(dxf, "PLATE", (0.0, 0.0, 0.0), (300.0, 300.0, 10.0))
+    (cx, cy), r, z0, z1 = PIPE_CENTRE, PIPE_RADIUS, 10.0, 10.0 + PIPE_HEIGHT
+    for k in range(PIPE_FACETS):
+        a0, a1 = (2 * math.pi * k / PIPE_FACETS, 2 * math.pi * (k + 1) / PIPE_FACETS)
+        x0, y0 = cx + r * math.cos(a0), cy + r * math.sin(a0)
+        x1, y1 = cx + r * math.cos(a1), cy + r * math.sin(a1)
+        dxf.face("PIPE", [(x0, y0, z0), (x1, y1, z0), (x1, y1, z1), (x0, y0, z1)])
+    dxf.circle("PIPE", (cx, cy, z1), r, tag="top rim")
+    dxf.arc(PIPE_SEAM, (cx, cy, z0), r, 0.0, 180.0, tag="seam")
+    return dxf
+
+
 SAMPLES = {
     "book_linear_weld.dxf": book_linear_weld,
     "box_frame_fillets.dxf": box_frame_fillets,
     "tilted_arc_seam.dxf": tilted_arc_seam,
     "spline_seam.dxf": spline_seam,
     "insert_weld_groups.dxf": insert_weld_groups,
+    "pipe_on_plate.dxf": pipe_on_plate,
 }

@@ -1,0 +1,83 @@
+MODULE pipe_on_plate
+  ! pipe_on_plate from pipe_on_plate.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
+  ! work object: drawing origin; tool: tWeldGun
+  ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
+  PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  ! work object: the drawing origin in the robot base frame, mm
+  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[350.000,25.000,125.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p1:=[[224.818,141.318,44.818],[0.3473967,0.2059911,-0.8976357,-0.1764466],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p2:=[[190.000,150.000,10.000],[0.3473967,0.2059911,-0.8976357,-0.1764466],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p3:=[[150.000,190.000,10.000],[0.3704131,0.7803820,-0.4890665,0.1208800],[0,-1,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p4:=[[110.000,150.000,10.000],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p5:=[[75.182,158.682,44.818],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p6:=[[61.664,162.053,58.336],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p7:=[[48.145,165.424,71.855],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p8:=[[34.627,168.795,85.373],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p9:=[[21.109,172.166,98.891],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p10:=[[7.591,175.537,112.409],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p11:=[[-5.927,178.908,125.927],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p12:=[[-19.445,182.279,139.445],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p13:=[[-32.964,185.650,152.964],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p14:=[[-46.482,189.021,166.482],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST robtarget p15:=[[-60.000,192.392,180.000],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  CONST speeddata sp1000:=[1000,500,5000,1000];
+  CONST speeddata sp50:=[50,500,5000,1000];
+  CONST speeddata sp6:=[6,500,5000,1000];
+
+  PROC main()
+    TPWrite "cad2robot: pipe_on_plate";
+    ConfJ \On;
+    ConfL \On;
+    ! home cell home position
+    MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+    ! transit path 1 made by the planner
+    MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! generated_approach path 1 made by the planner
+    MoveL p2, sp50, fine, tWeldGun\WObj:=wobjTable;
+    ! arc on: 150 A, 21 V
+    weld_on 150, 21, 0;
+    ! weld path 1 segment 1 DXF line 1817 layer 'WELD 0 150 21 6 0' ARC
+    MoveC p3, p4, sp6, fine, tWeldGun\WObj:=wobjTable;
+    ! arc off
+    weld_off;
+    ! generated_retract path 1 made by the planner
+    MoveL p5, sp50, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p6, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p7, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p8, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p9, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p10, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p11, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p12, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p13, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p14, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! transit made by the planner
+    MoveJ p15, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! home cell home position
+    MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ENDPROC
+
+  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
+    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
+    SetAO aoCurrent, current_a;
+    SetAO aoVoltage, voltage_v;
+    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
+    SetDO doArcOn, 1;
+    ! stop with an error when the arc is not established within 2 s
+    WaitDI diArcEst, 1\MaxTime:=2;
+  ENDPROC
+
+  PROC weld_off()
+    SetDO doArcOn, 0;
+  ENDPROC
+ENDMODULE
