@@ -19,7 +19,7 @@ from compiler.program import Target
 from compiler.records import RestartReport
 from compiler.search import choose_configurations
 from compiler.torch import elementary_pieces
-from compiler.transits import joint_line, plan_transits
+from compiler.transits import joint_line, route
 from importers.ir import Path, Segment, SegmentKind
 
 MAX_PARTS = 6  # a weld is split into at most this many parts (five restarts)
@@ -158,12 +158,12 @@ def split_where_needed(program, models, solutions, failures, cell, scene, stats,
 
 def _move_clear(cell, scene, program, before, after, routed: bool) -> bool:
     """Whether the joint move of a restart (from one part's end to the next one's start) keeps both
-    clearances: straight, or (`routed`) as compiler.transits would route it."""
+    clearances: straight, or (`routed`) with the detours compiler.transits routes over the part."""
     if scene is None:
         return True
-    if routed:
-        move = (Target(before.poses[-1], before.q[-1]), Target(after.poses[0], after.q[0]), "restart", None)
-        return not plan_transits(cell, scene, program, [move])[1]
+    if routed:  # the detours over the part, not the sampling planner: seconds per try, not minutes
+        start, end = Target(before.poses[-1], before.q[-1]), Target(after.poses[0], after.q[0])
+        return route(cell, scene, program, start, end, sampling=False) is not None
     q = joint_line(before.q[-1], after.q[0])
     c = clearances(scene, q, np.zeros(len(q), dtype=bool))
     return (float(c.torch.min()) >= cell.settings.threshold("torch_clearance")

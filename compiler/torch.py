@@ -134,8 +134,10 @@ def reference_directions(points, tangents, faces, tolerance: float, side_hint=No
       face finds the workpiece again inside a closed wall (a pipe, a box) and not outside it; else
       the side that `side_hint` (towards the robot) points to.
 
-    Without faces: the work object's -Z. The samples are taken in order (one seam, or the welds of
-    one path one after the other: the side carries over from one to the next).
+    At every sample the faces' normals are made perpendicular to the seam's tangent before they are
+    bisected (`_bisectors`): a round pipe drawn as flat facets gets its round normal. Without faces:
+    the work object's -Z. The samples are taken in order (one seam, or the welds of one path one
+    after the other: the side carries over from one to the next).
     """
     points = np.asarray(points, dtype=float)
     tangents = np.asarray(tangents, dtype=float)
@@ -219,7 +221,7 @@ class _RoomTest:
 
     def __init__(self, faces):
         self.faces = faces
-        self.lo, self.hi = faces.min(1), faces.max(1)
+        self.lo = self.hi = None  # the faces' bounding boxes, made when a side is first in question
 
     def choose(self, p, t, options, planes, fallback):
         rooms = [self.free(p, _bisectors(o, t[None])[0], planes) for o in options]
@@ -241,6 +243,8 @@ class _RoomTest:
         direction = direction / np.linalg.norm(direction)
         origin = p + ROOM_CLEAR * back
         end = origin + ROOM_REACH * direction
+        if self.lo is None:
+            self.lo, self.hi = self.faces.min(1), self.faces.max(1)
         box = np.all((self.hi >= np.minimum(origin, end) - 1e-9) & (self.lo <= np.maximum(origin, end) + 1e-9), axis=1)
         hit = _ray_hits(origin, direction, self.faces[box])
         return float(min(hit, ROOM_REACH))

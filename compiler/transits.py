@@ -182,8 +182,9 @@ def _lift_along(robot, cell, pose, q_ref, height, direction, partial=False) -> l
     return out
 
 
-def route(cell, scene, program, start: Target, end: Target, direct_collides: bool | None = None) -> Transit | None:
-    """A collision-free joint move start -> end: direct, over the part, or by the sampling planner."""
+def route(cell, scene, program, start: Target, end: Target, direct_collides: bool | None = None, *,
+          sampling: bool = True) -> Transit | None:
+    """A collision-free joint move start -> end: direct, over the part, or (`sampling`) by the sampling planner."""
     robot = cell.robot
     if direct_collides is None:
         direct_collides = _line_collides(cell, scene, start.q, end.q)
@@ -209,7 +210,7 @@ def route(cell, scene, program, start: Target, end: Target, direct_collides: boo
         chain = [start.q] + [v.q for v in vias] + [end.q]
         if all(not _line_collides(cell, scene, a, b) for a, b in zip(chain[:-1], chain[1:])):
             return Transit(tuple(vias), "back off along the torch")
-    found = _sampling_planner(cell, scene, start.q, end.q)
+    found = _sampling_planner(cell, scene, start.q, end.q) if sampling else None
     if found is None:
         return None
     return Transit(tuple(Target(np.linalg.inv(cell.wobj) @ robot.fk(q) @ cell.tool.tcp, q) for q in found),
