@@ -133,3 +133,35 @@ def test_a_full_circle_is_split_with_restarts_only_when_the_cell_allows_them():
     text = b"".join(cad2robot.emit(planned, "rapid").values()).decode("latin-1")
     for k in range(1, len(parts) + 1):
         assert f"part {k} of {len(parts)} of drawn path 1" in text
+
+
+def test_the_turn_search_does_not_take_axis_1_round_through_180_deg():
+    # the quarter of the pipe's foot from 210 to 270 deg on the IRB 140: its best-scored branch reaches
+    # over the back with axis 1 near -180 deg, and at the weld's 6 mm/s a jump to +175 deg between two
+    # knots 15 mm apart looked slow enough. The search must not offer a candidate whose axes 1, 2, 3
+    # or 5 (which cannot go round) differ by more than half a turn between neighbouring knots.
+    from compiler import constraints, search
+    from compiler.path import build_path
+
+    sample = cad2robot.load(SAMPLES / "pipe_on_plate.dxf")
+    half = sample.paths[0].segments[0]
+    start = CENTRE + R * np.array([math.cos(math.radians(210)), math.sin(math.radians(210)), 0.0])
+    quarter = Arc(CENTRE, [0.0, 0.0, 1.0], R, start, math.radians(60))
+    seam = Segment(SegmentKind.WELD, half.label, quarter, quarter.flatten(1e-5), half.source)
+    program = WeldProgram(sample.source_file, "mm", (Path((seam,)),), sample.workpiece)
+    cell = cad2robot.load_cell("irb140")
+    side = (np.linalg.inv(cell.wobj) @ [0.0, 0.0, 0.0, 1.0])[:3]
+    model = build_path(0, program.paths[0], program, cell.settings, side)
+    score = constraints.score_function(cell.robot, cell.settings, cap=search.SCORE_CAP)
+    found = search.knot_search(model.samples, cell.settings)
+    search.solve_knots(cell.robot, cell.wobj, cell.tool.tcp, [found], score)
+    offered = search.candidates(cell.robot, cell.wobj, cell.tool.tcp, model.samples, cell.settings, score, search=found)
+    assert offered
+    for cand in offered:
+        b = list(found.branches).index(cand.branch)
+        k = [int(np.argmin(np.abs(found.grid - cand.phi[i]))) for i in found.knots]
+        q = np.array([found.q[m, k[m], b] for m in range(len(k))])
+        assert np.abs(np.diff(q[:, [0, 1, 2, 4]], axis=0)).max() <= math.pi, cand.branch
+    # the branches over the back are still searched; only the jumps through +-180 deg are gone
+    raw = cell.robot.ik(search.flange_poses(found.poses, cell.wobj, cell.tool.tcp)).reshape(len(found.knots), -1, 8, 6)
+    assert np.isfinite(raw[..., 4:, 0]).any()
