@@ -19,7 +19,7 @@ from compiler.path import build_path
 from compiler.program import Cell, PlannedProgram
 from compiler.records import PlanReport, RestartReport
 from compiler.report import build_report
-from compiler.restarts import can_split, split_where_needed
+from compiler.restarts import MAX_PARTS, can_split, split_where_needed
 from compiler.search import choose_configurations
 from compiler.trajectory import check_trajectory, sample_trajectory
 from compiler.transits import plan_transits
@@ -59,9 +59,9 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     if progress is not None:
         progress(len(paths), len(paths), "timing")
     if failures:
-        splittable = not settings.allow_restarts and any(
-            solution is None and not pm.failures and can_split(pm.path) for pm, solution in zip(paths, solutions))
-        raise _planning_error(cell, failures, restarts, splittable)
+        splittable = any(solution is None and not pm.failures and can_split(pm.path)
+                         for pm, solution in zip(paths, solutions))
+        raise _planning_error(cell, failures, restarts, splittable, tried=settings.allow_restarts)
 
     t0 = time.perf_counter()
     transits, failures = plan_transits(cell, scene, program, joint_move_ends(cell, paths, solutions))
@@ -88,12 +88,16 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
                           trajectory=trajectory, report=report, weld_program=program, stats=stats)
 
 
-def _planning_error(cell, failures, restarts=(), splittable=False) -> PlanningError:
+def _planning_error(cell, failures, restarts=(), splittable=False, tried=False) -> PlanningError:
     count = len(failures)
     more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
     # a weld that no one configuration makes may plan in parts, if the process allows restarts
-    offer = ("a path that fails may plan in parts with restarts if the cell allows them "
-             "([weld] allow_restarts = true)") if splittable else None
+    offer = None
+    if splittable and tried:
+        offer = f"no split of a failing path into at most {MAX_PARTS} parts with restarts plans either"
+    elif splittable:
+        offer = ("a path that fails may plan in parts with restarts if the cell allows them "
+                 "([weld] allow_restarts = true)")
     return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
                          hint=offer, failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
                                                               failures=tuple(failures), planned=False,
