@@ -98,7 +98,8 @@ def longest_parts(path: Path, overlap_m: float, plans) -> list[Part] | None:
 
 
 def split_where_needed(program, models, solutions, failures, cell, scene, stats, side_hint):
-    """Every failed path that a split into 2..MAX_PARTS parts makes plan, split (the fewest parts that do).
+    """Every failed path that a split into 2..MAX_PARTS parts makes plan, split (`longest_parts`: each
+    part as long as it still plans, straight restart moves tried before routed ones).
 
     (program with the parts in place of those paths, their `RestartReport`s, program comment of the
     first weld motion of each part by its new 0-based path index), or None when no split helps.

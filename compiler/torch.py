@@ -224,12 +224,12 @@ class _RoomTest:
         self.lo = self.hi = None  # the faces' bounding boxes, made when a side is first in question
 
     def choose(self, p, t, options, planes, fallback):
+        """The option with the most room (1 mm is a tie); `fallback` when it ties for the most."""
         rooms = [self.free(p, _bisectors(o, t[None])[0], planes) for o in options]
         best = max(rooms)
         winners = [o for o, r in zip(options, rooms) if r > best - 1e-3]
-        if len(winners) == len(options):
-            return fallback  # as much room everywhere (a free-standing wall): nothing to tell
-        return winners[0] if len(winners) == 1 or not any(w is fallback for w in winners) else fallback
+        # as much room everywhere (a free-standing wall) tells nothing: the fallback then
+        return fallback if any(w is fallback for w in winners) else winners[0]
 
     def free(self, p, ref, planes) -> float:
         """Distance from the fillet, along the larger face towards the torch side, to a face in the way."""
