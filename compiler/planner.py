@@ -20,8 +20,9 @@ from compiler.errors import PlanningError
 from compiler.motions import build_motions, joint_move_ends
 from compiler.path import build_path
 from compiler.program import Cell, PlannedProgram
-from compiler.records import PlanReport
+from compiler.records import PlanReport, RestartReport
 from compiler.report import build_report
+from compiler.restarts import MAX_PARTS, can_split, split_where_needed
 from compiler.search import SCORE_CAP, Solution, candidates, choose_configurations, solve_branch
 from compiler.trajectory import check_trajectory, sample_trajectory
 from compiler.transits import joint_line, plan_transits
@@ -48,19 +49,33 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     stats["samples"] = sum(len(pm.samples.s) for pm in paths)
     scene = build_scene(cell, program)
     solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
+    restarts: tuple[RestartReport, ...] = ()
+    notes: dict[int, str] = {}
+    if failures and settings.allow_restarts:
+        split = split_where_needed(program, paths, solutions, failures, cell, scene, stats, side_hint)
+        if split is not None:
+            program, restarts, notes = split
+            t0 = time.perf_counter()
+            paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+            stats["paths_s"] += time.perf_counter() - t0
+            solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
     if progress is not None:
         progress(len(paths), len(paths), "timing")
     if failures:
-        raise _failed(cell, program, paths, solutions, failures, scene, stats, "configuration search")
+        splittable = any(solution is None and not pm.failures and can_split(pm.path)
+                         for pm, solution in zip(paths, solutions))
+        raise _failed(cell, program, paths, solutions, failures, scene, stats, "configuration search",
+                      restarts=restarts, splittable=splittable, tried=settings.allow_restarts)
 
     t0 = time.perf_counter()
     ends = joint_move_ends(cell, paths, solutions)
     transits, failures = plan_transits(cell, scene, program, ends)
     stats["transits_s"] += time.perf_counter() - t0
     if failures:
-        raise _failed(cell, program, paths, solutions, failures, scene, stats, "joint moves", transits=transits)
+        raise _failed(cell, program, paths, solutions, failures, scene, stats, "joint moves", transits=transits,
+                      restarts=restarts)
     t0, toppra_before = time.perf_counter(), stats["toppra_s"]
-    motions, blocks = build_motions(cell, paths, solutions, stats, transits)
+    motions, blocks = build_motions(cell, paths, solutions, stats, transits, notes=notes)
     t1 = time.perf_counter()
     stats["motions_s"] += t1 - t0 - (stats["toppra_s"] - toppra_before)
     trajectory, timeline = sample_trajectory(blocks, settings.time_step_s)
@@ -69,8 +84,10 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     stats["trajectory_s"] += t2 - t1
     if traj_failures:
         raise _failed(cell, program, paths, solutions, traj_failures, scene, stats, "trajectory",
-                      built=(motions, blocks, trajectory, timeline))
+                      built=(motions, blocks, trajectory, timeline), restarts=restarts)
     report = build_report(cell, motions, paths, solutions, blocks, timeline)
+    if restarts:
+        report = replace(report, restarts=restarts)
     stats["report_s"] += time.perf_counter() - t2
     stats["total_s"] = time.perf_counter() - t_start
     return PlannedProgram(name=_name(program), source_file=program.source_file, robot=robot, cell=cell, motions=tuple(motions),
@@ -84,7 +101,8 @@ def _name(program) -> str:
 # --------------------------------------------------------------------------- a failed plan
 
 
-def _failed(cell, program, paths, solutions, failures, scene, stats, stage, *, transits=None, built=None):
+def _failed(cell, program, paths, solutions, failures, scene, stats, stage, *, transits=None, built=None,
+            restarts=(), splittable=False, tried=False):
     """The PlanningError of a plan that stopped at `stage`, with what was planned up to there.
 
     Paths that failed the search get the configuration the search tried first (so the robot can be
@@ -108,7 +126,9 @@ def _failed(cell, program, paths, solutions, failures, scene, stats, stage, *, t
         motions, blocks, trajectory, timeline = built
     placed = [_place(f, cell, paths, shown, motions, trajectory, scene, transits) for f in failures]
     report = build_report(cell, motions, paths, shown, blocks, timeline, failures=placed, stopped_at=stage)
-    error = _planning_error(cell, placed)
+    if restarts:
+        report = replace(report, restarts=tuple(restarts))
+    error = _planning_error(cell, placed, restarts, splittable, tried)
     error.report = report
     error.partial = PlannedProgram(name=_name(program), source_file=program.source_file, robot=cell.robot, cell=cell,
                                    motions=tuple(motions or ()), trajectory=trajectory, report=report,
@@ -209,9 +229,17 @@ def _sample_of(pm, failure) -> int | None:
     return next((k for k in range(n) if at(k)), None)
 
 
-def _planning_error(cell, failures) -> PlanningError:
+def _planning_error(cell, failures, restarts=(), splittable=False, tried=False) -> PlanningError:
     count = len(failures)
     more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
+    # a weld that no one configuration makes may plan in parts, if the process allows restarts
+    offer = None
+    if splittable and tried:
+        offer = f"no split of a failing path into at most {MAX_PARTS} parts with restarts plans either"
+    elif splittable:
+        offer = ("a path that fails may plan in parts with restarts if the cell allows them "
+                 "([weld] allow_restarts = true)")
     return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
-                         failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
-                                                              failures=tuple(failures), planned=False))
+                         hint=offer, failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
+                                                              failures=tuple(failures), planned=False,
+                                                              restarts=tuple(restarts)))

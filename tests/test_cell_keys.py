@@ -84,11 +84,18 @@ def near_a_fillet() -> WeldProgram:
     return weld_alone(Line([0.10, 0.099, 0.001], [0.20, 0.099, 0.001]), plate + web)
 
 
+def pipe_circle() -> WeldProgram:
+    """The pipe sample's foot welded all round (a full circle): no one configuration of the IRB 1400 makes it."""
+    from test_pipe_fillet import full_circle
+
+    return full_circle()
+
+
 @functools.lru_cache(maxsize=None)
 def program(sample: str):
     made = {"bare": lambda: weld_alone(Line([0.10, 0.10, 0.01], [0.20, 0.10, 0.01])), "kink": kinked,
             "wired": lambda: weld_alone(Line([0.10, 0.10, 0.01], [0.20, 0.10, 0.01]), label=WIRED),
-            "fillet": near_a_fillet}
+            "fillet": near_a_fillet, "pipe_circle": pipe_circle}
     if sample in made:
         return made[sample]()
     return cad2robot.load(REPO / "samples" / f"{sample}.dxf")
@@ -115,7 +122,7 @@ FAR = {"wobj": {"origin_mm": [1050.0, -350.0, 200.0]}}
 PULSES = {"targets": {"inform": {"pulses_per_deg": [1000, 1000, 1000, 800, 800, 500], "zero_pulse": [0] * 6}}}
 # key -> (robot, sample, target, new value in file units, what must change[, other sections for both runs])
 # "program": the emitted text; "plan": trajectory or report; "fails:<check>": the plan is refused by it;
-# "robot": the cell's robot limits
+# "plans": a plan refused by default is made; "robot": the cell's robot limits
 EFFECTS = {
     "robot": ("irb140", "book_linear_weld", None, None, "robot"),
     "name": ("irb1400", "book_linear_weld", None, "my cell", "plan"),
@@ -171,6 +178,8 @@ EFFECTS = {
     "targets.inform.pulses_per_deg": ("hp6", "book_linear_weld", None, [900, 900, 900, 900, 900, 900], "program",
                                       PULSES),
     "targets.inform.zero_pulse": ("hp6", "book_linear_weld", None, [5, 5, 5, 5, 5, 5], "program", PULSES),
+    "weld.allow_restarts": ("irb1400", "pipe_circle", None, True, "plans"),
+    "weld.restart_overlap_mm": ("irb1400", "pipe_circle", None, 20.0, "plan", {"weld": {"allow_restarts": True}}),
     "collision.enabled": ("irb1400", "book_linear_weld", None, False, "plan"),
     "collision.torch_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:torch_clearance"),
     "collision.link_clearance_mm": ("irb1400", "book_linear_weld", None, 400.0, "fails:link_clearance"),
@@ -254,6 +263,8 @@ def test_the_key_takes_effect(key, tmp_path):
     elif effect == "program":
         assert new[0] != "failed", new
         assert new[0] != base[0]
+    elif effect == "plans":
+        assert base[0] == "failed" and new[0] != "failed", new
     else:
         assert new[0] != "failed", new
         assert (new[1], new[2]) != (base[1], base[2])

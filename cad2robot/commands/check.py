@@ -32,6 +32,8 @@ def run(args) -> int:
         planned = plan(program, cell, progress=progress)
     except PlanningError as error:
         progress.close()
+        for restart in getattr(error.report, "restarts", ()):
+            print("RESTART " + restart.message)
         for line in failure_lines(error):
             print(line)
         if args.report and getattr(error, "report", None) is not None:
@@ -39,10 +41,13 @@ def run(args) -> int:
         partial = getattr(error, "partial", None)
         if args.trajectory and partial is not None and partial.trajectory is not None:
             write_trajectory(args.trajectory, partial)  # what was planned, unchecked past the failing stage
-        print(f"cad2robot check: {len(error.failures)} check(s) failed; no program can be made from this plan",
+        offer = f" ({error.hint})" if error.failures and error.hint else ""
+        print(f"cad2robot check: {len(error.failures)} check(s) failed; no program can be made from this plan{offer}",
               file=sys.stderr)
         return error.exit_code
     progress.close()
+    for restart in planned.report.restarts:
+        print("RESTART " + restart.message)
     print(segment_table(planned.report))
     if args.report:
         write_report(args.report, planned.report)
