@@ -1,6 +1,7 @@
-MODULE pipe_on_plate
+MODULE MOD_pipe_on_plate
   ! pipe_on_plate from pipe_on_plate.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id d8b39a45
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -25,10 +26,12 @@ MODULE pipe_on_plate
   CONST speeddata sp50:=[50,500,5000,1000];
   CONST speeddata sp6:=[6,500,5000,1000];
 
-  PROC main()
+  PROC pipe_on_plate()
     TPWrite "cad2robot: pipe_on_plate";
     ConfJ \On;
     ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
@@ -65,6 +68,10 @@ MODULE pipe_on_plate
     MoveJ p15, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
   ENDPROC
 
   PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)

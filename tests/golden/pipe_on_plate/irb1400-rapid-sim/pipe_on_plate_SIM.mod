@@ -1,11 +1,8 @@
-%%%
-  VERSION:1
-  LANGUAGE:ENGLISH
-%%%
-
-MODULE pipe_on_plate
-  ! pipe_on_plate from pipe_on_plate.dxf, written by cad2robot for irb1400 (ABB S4C+ RAPID)
+MODULE MOD_pipe_on_plate_SIM
+  ! pipe_on_plate from pipe_on_plate.dxf, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 4411422e
+  ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
@@ -27,8 +24,8 @@ MODULE pipe_on_plate
   CONST speeddata sp50:=[50,500,5000,1000];
   CONST speeddata sp6:=[6,500,5000,1000];
 
-  PROC main()
-    TPWrite "cad2robot: pipe_on_plate";
+  PROC pipe_on_plate_SIM()
+    TPWrite "SIMULATION, arc off: pipe_on_plate";
     ConfJ \On;
     ConfL \On;
     ! home cell home position
@@ -37,12 +34,10 @@ MODULE pipe_on_plate
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! generated_approach path 1 made by the planner
     MoveL p2, sp50, fine, tWeldGun\WObj:=wobjTable;
-    ! arc on: 150 A, 21 V
-    weld_on 150, 21, 0;
+    ! simulation: arc stays off here (150 A, 21 V)
     ! weld path 1 segment 1 DXF line 1817 layer 'WELD 0 150 21 6 0' ARC
     MoveC p3, p4, sp6, fine, tWeldGun\WObj:=wobjTable;
-    ! arc off
-    weld_off;
+    ! simulation: end of weld, arc was never lit
     ! generated_retract path 1 made by the planner
     MoveL p5, sp50, fine, tWeldGun\WObj:=wobjTable;
     ! transit made by the planner
@@ -61,19 +56,5 @@ MODULE pipe_on_plate
     MoveJ p12, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! home cell home position
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
-  ENDPROC
-
-  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
-    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
-    SetAO aoCurrent, current_a;
-    SetAO aoVoltage, voltage_v;
-    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
-    SetDO doArcOn, 1;
-    ! stop with an error when the arc is not established within 2 s
-    WaitDI diArcEst, 1\MaxTime:=2;
-  ENDPROC
-
-  PROC weld_off()
-    SetDO doArcOn, 0;
   ENDPROC
 ENDMODULE
