@@ -228,14 +228,16 @@ FAR_M = 1000.0  # where an exempt tip is put for the query: no obstacle is near 
 
 
 def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequence: float | None = None,
-               placed: tuple[np.ndarray, np.ndarray] | None = None) -> Clearances:
+               placed: tuple[np.ndarray, np.ndarray] | None = None, runs: np.ndarray | None = None) -> Clearances:
     """Clearances of the bodies at joint vectors q (N, 6). Where `near_seam` (N,) holds, the torch's
     exempt tip is not measured: it may touch the work there (and the table the work lies on, when
     the part's thickness is not drawn).
 
     `sequence` (m): q are consecutive samples of one path; samples a displacement bound proves at
     least this clear are not measured exactly (compiler.collision's sequence query), so a value
-    above it may be a lower bound. `placed`: the bodies' end points at q (`place`), when known."""
+    above it may be a lower bound. `placed`: the bodies' end points at q (`place`), when known.
+    `runs` (N,): with `sequence`, ids of runs of samples (paths measured together) each measured as
+    if alone, so that a path's values do not depend on the company it is measured in."""
     n, nb = len(q), len(scene.bodies)
     a, b = scene.place(q) if placed is None else placed
     d = np.full((n, nb), np.inf)
@@ -250,7 +252,7 @@ def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequ
         if sequence is None:
             found = scene.world.capsule_clearance(a, b, scene.radius[None, :])
         else:
-            found = scene.world.sequence_clearance(a, b, scene.radius, threshold=sequence)
+            found = scene.world.sequence_clearance(a, b, scene.radius, threshold=sequence, runs=runs)
         d, which = found.distance.copy(), found.obstacle.copy()
         d[exempt], which[exempt] = np.inf, -1
     names = scene.names

@@ -456,8 +456,8 @@ def _batches(paths, cell, score_fn, stats):
 def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats, scene=None, near=None) -> dict:
     """The best candidate of every path of a batch solved, its margins tabled and its clearances
     measured together, as if each path took its best candidate: {index: (q_prev assumed, q, poses,
-    margin table, clearances or None)}. One clearance query for the batch: the sequence query's
-    bound holds between any two samples, so the paths' samples can run on from one path to the next. The
+    margin table, clearances or None)}. One clearance query for the batch, each path a run of its
+    own (the same values as alone, whatever the batch). The
     wrist unwrapping depends on where the path before ended, so an entry holds only while its
     assumed q_prev is the real one (the search falls back to solving the path alone)."""
     robot, settings = cell.robot, cell.settings
@@ -492,7 +492,8 @@ def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats, scene=Non
         t0 = time.perf_counter()
         tip_free = np.concatenate([models[pi].weld_mask if near.get(pi) is None else near[pi] for pi, _ in rows])
         measured = clearances(scene, np.concatenate([r for _, r in rows]), tip_free,
-                              sequence=constraints.sequence_threshold(settings))
+                              sequence=constraints.sequence_threshold(settings),
+                              runs=np.concatenate([np.full(len(r), pi) for pi, r in rows]))
         stats["checks_s"] += time.perf_counter() - t0
         start = 0
         for pi, r in rows:

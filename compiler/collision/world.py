@@ -296,7 +296,8 @@ class Obstacles:
         stats = QueryStats(m, int(m - examined.sum()), int(examined.sum()), pairs)
         return clearance, which, axis.T, point.T, stats
 
-    def sequence_clearance(self, a, b, radius, threshold: float, strides: Sequence[int] = (16, 4)) -> Clearance:
+    def sequence_clearance(self, a, b, radius, threshold: float, strides: Sequence[int] = (16, 4),
+                           runs: np.ndarray | None = None) -> Clearance:
         """Clearance of K capsules at N consecutive samples (a, b (N, K, 3)), skipping what is
         provably clear: exact wherever the clearance is below `threshold`, else possibly only a
         lower bound of at least `threshold` (obstacle -1, points NaN).
@@ -305,6 +306,9 @@ class Obstacles:
         has at least c_i - travel(i, j) for any checked sample i. Samples are checked on the
         coarse grid of `strides[0]` first, then on finer grids only where the nearest checked
         samples before and after do not prove `threshold`, finally one by one.
+        `runs` (N,): ids of
+        runs of samples (consecutive, e.g. the paths of a batch) that are measured as if each
+        were alone.
         """
         if not threshold <= self.cutoff:
             raise ValueError(f"sequence clearance: threshold {threshold!r} m is above the cutoff {self.cutoff} m")
@@ -321,8 +325,17 @@ class Obstacles:
         settled = np.zeros((n, k), dtype=bool)
         stats = QueryStats(0, 0, 0, 0)
         samples = np.arange(n)
+        # the grid starts again at each run (one path of a batch): every run gets exactly the values it
+        # would get alone, as its first and last samples are always checked, no bound crosses a run
+        if runs is None:
+            local, last = samples, samples == n - 1
+        else:
+            runs = np.asarray(runs)
+            first = np.concatenate([[True], runs[1:] != runs[:-1]])
+            local = samples - np.maximum.accumulate(np.where(first, samples, 0))
+            last = np.concatenate([runs[1:] != runs[:-1], [True]])
         for stride in (*strides, 1):
-            on_grid = (samples % max(int(stride), 1) == 0) | (samples == n - 1)
+            on_grid = (local % max(int(stride), 1) == 0) | last
             todo = on_grid[:, None] & ~settled & ~checked
             if todo.any():
                 got = self.capsule_clearance(a[todo], b[todo], r[todo])
