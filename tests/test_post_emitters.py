@@ -103,11 +103,12 @@ def assert_matches_plan(planned: PlannedProgram, target: str, data: bytes, simul
     for index, (motion, move) in enumerate(zip(planned.motions, moves)):
         after = planned.motions[index + 1] if index + 1 < len(planned.motions) else None
         zone_mm = 0.0 if after is None or after.arc_on != motion.arc_on else m_to_mm(motion.zone_m)
-        assert _zone_matches(planned, target, move.zone, decl, zone_mm), (index, motion.role, move.zone, zone_mm)
+        assert _zone_matches(planned, target, move.zone, decl, zone_mm, motion.arc_on), \
+            (index, motion.role, move.zone, zone_mm)
 
 
-def _zone_matches(planned: PlannedProgram, target: str, zone: str, decl, zone_mm: float) -> bool:
-    """Whether a program line's zone is the one asked for (mm, 0 = fine)."""
+def _zone_matches(planned: PlannedProgram, target: str, zone: str, decl, zone_mm: float, lit: bool = False) -> bool:
+    """Whether a program line's zone is the one asked for (mm, 0 = fine); `lit`: a weld move (the planned arc on; the simulation flies the same path)."""
     if target in ("rapid", "rapid-s4c"):
         if zone == "fine":
             return zone_mm == 0.0
@@ -116,12 +117,15 @@ def _zone_matches(planned: PlannedProgram, target: str, zone: str, decl, zone_mm
         return bool(re.fullmatch(r"z\d+", zone)) and float(zone[1:]) == zone_mm  # predefined zN: N mm
     if target == "arla":
         return abs(float(zone) - zone_mm) <= 0.05
-    # INFORM: PL=0 is fine, else the largest level whose distance is not wider than the zone
+    # INFORM: PL=0 is fine, else the largest level whose distance is not wider than the zone, and at
+    # least PL=1 on a weld (a zone > 0 with the arc on asks for no stop: docs/postprocessors.md)
     from postprocessors.inform import DEFAULT_PL_MM
 
     level = int(zone.removeprefix("PL="))
     table = planned.cell.target_settings("inform").get("pl_mm", DEFAULT_PL_MM)
     expected = 0 if zone_mm <= 0 else sum(1 for d in table if d <= zone_mm + 1e-9)
+    if lit and zone_mm > 0:
+        expected = max(expected, 1)
     return level == expected
 
 
