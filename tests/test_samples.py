@@ -269,7 +269,6 @@ def test_spline_welded_against_its_drawing_direction(tmp_path):
     assert np.dot(weld.curve.derivative(np.array([0.0]))[0], drawn_tangent_at_end) < 0
 
 
-@needs_reader
 def test_pipe_on_plate():
     program = load(SAMPLES / "pipe_on_plate.dxf")
     (path,) = program.paths
