@@ -177,9 +177,12 @@ def toppra_move(waypoints, velocity_limits, acceleration_limits, *, gridpoints: 
     """Time-optimal rest-to-rest timing of the joint path through `waypoints` (K, 6), K >= 2.
 
     The path is toppra's SplineInterpolator through the waypoints (a straight line for two),
-    parameterised by cumulative joint distance; constraints are joint velocity and joint
-    acceleration; TOPPRA with the constant-acceleration parametrizer, whose peaks lie on the grid,
-    so the limits hold between grid points too.
+    parameterised by cumulative joint distance in radians (not scaled to [0, 1]: on a move of
+    1e-5 rad that scaling makes s-space limits of 1e5 and more, which TOPP-RA's solver cannot
+    handle); constraints are joint velocity and joint acceleration; TOPPRA with the
+    constant-acceleration parametrizer, whose peaks lie on the grid, so the limits hold between
+    grid points too. When TOPP-RA still finds no timing (a badly conditioned path), the move gets
+    the slower `ConstantAccelerationMove` instead: every joint move has a finite duration.
     """
     way = np.asarray(waypoints, dtype=float)
     steps = np.linalg.norm(np.diff(way, axis=0), axis=1)
@@ -189,19 +192,66 @@ def toppra_move(waypoints, velocity_limits, acceleration_limits, *, gridpoints: 
     if len(way) < 2:
         return JointMove(None, way[0], 0.0, 0.0)
     ss = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(way, axis=0), axis=1))])
-    ss /= ss[-1]
     path = toppra.SplineInterpolator(ss, way)
-    constraints = _constraints(tuple(np.asarray(velocity_limits, dtype=float)), tuple(np.asarray(acceleration_limits, dtype=float)))
+    vlim = np.asarray(velocity_limits, dtype=float)
+    alim = np.asarray(acceleration_limits, dtype=float)
+    constraints = _constraints(tuple(vlim), tuple(alim))
     if len(way) > 2:
         # a curved joint path: TOPP-RA holds the limits on its grid, and q'' s_dot^2 varies between
         # grid points; keep a reserve so that the sampled trajectory stays inside the real limits
-        constraints = _constraints(tuple(0.95 * np.asarray(velocity_limits, dtype=float)),
-                                   tuple(0.8 * np.asarray(acceleration_limits, dtype=float)))
+        vlim, alim = 0.95 * vlim, 0.8 * alim
+        constraints = _constraints(tuple(vlim), tuple(alim))
     grid = max(gridpoints, 2 * len(way) + 1)
     instance = toppra.algorithm.TOPPRA(
-        constraints, path, parametrizer="ParametrizeConstAccel", gridpoints=np.linspace(0.0, 1.0, grid)
+        constraints, path, parametrizer="ParametrizeConstAccel", gridpoints=np.linspace(0.0, ss[-1], grid)
     )
     trajectory = instance.compute_trajectory(0.0, 0.0)
-    if trajectory is None:
-        return JointMove(None, way[0], float("nan"), quintic)
+    if trajectory is None or not math.isfinite(float(trajectory.duration)):
+        trajectory = ConstantAccelerationMove(path, float(ss[-1]), vlim, alim)
     return JointMove(trajectory, way[0], float(trajectory.duration), quintic)
+
+
+class ConstantAccelerationMove:
+    """A rest-to-rest trapezoid in the path parameter s of `path` (0 .. length), within the limits.
+
+    The fallback of `toppra_move`: with c1 = max |q'(s)| and c2 = max |q''(s)| per axis (sampled
+    densely), s_dot <= V and |s_ddot| <= A where c1 V <= v and c1 A + c2 V^2 <= a for every axis,
+    so |q_dot| = |q'| s_dot <= v and |q_ddot| = |q' s_ddot + q'' s_dot^2| <= a. Slower than
+    TOPP-RA's optimum, never undefined. Called like a toppra trajectory: `move(t, order)`.
+    """
+
+    def __init__(self, path, length: float, velocity_limits, acceleration_limits):
+        self.path, self.length = path, length
+        s = np.unique(np.concatenate([np.linspace(0.0, length, 257), np.asarray(path.ss_waypoints, dtype=float)]))
+        c1 = np.max(np.abs(path(s, 1)), axis=0) + 1e-12
+        c2 = np.max(np.abs(path(s, 2)), axis=0)
+        v, a = np.asarray(velocity_limits, dtype=float), np.asarray(acceleration_limits, dtype=float)
+        speed = float(np.min(np.minimum(v / c1, np.sqrt(a / (2.0 * np.maximum(c2, 1e-300))))))
+        accel = float(np.min((a - c2 * speed**2) / c1))
+        self.accel = accel
+        if speed * speed / accel >= length:  # no cruise: accelerate to half way, then brake
+            speed = math.sqrt(accel * length)
+        self.speed = speed
+        self.t_ramp = speed / accel
+        self.duration = 2.0 * self.t_ramp + (length - speed * self.t_ramp) / speed
+
+    def _s(self, t):
+        t = np.clip(np.asarray(t, dtype=float), 0.0, self.duration)
+        a, v, tr, T = self.accel, self.speed, self.t_ramp, self.duration
+        up, down = t < tr, t > T - tr
+        s = np.where(up, 0.5 * a * t * t, v * tr * 0.5 + v * (t - tr))
+        sd = np.where(up, a * t, v)
+        sdd = np.where(up, a, 0.0)
+        back = T - t
+        s = np.where(down, self.length - 0.5 * a * back * back, s)
+        sd = np.where(down, a * back, sd)
+        sdd = np.where(down, -a, sdd)
+        return np.clip(s, 0.0, self.length), sd, sdd
+
+    def __call__(self, t, order: int = 0):
+        s, sd, sdd = self._s(t)
+        if order == 0:
+            return self.path(s)
+        if order == 1:
+            return self.path(s, 1) * sd[:, None]
+        return self.path(s, 2) * (sd**2)[:, None] + self.path(s, 1) * sdd[:, None]

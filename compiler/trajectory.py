@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from compiler import constraints
+from compiler.errors import PlanningError
 from compiler.program import Trajectory
 from compiler.records import Location
 
@@ -24,6 +25,14 @@ class Timeline:
 
 
 def sample_trajectory(blocks, dt: float) -> tuple[Trajectory, Timeline]:
+    if not (math.isfinite(dt) and dt > 0):
+        raise PlanningError(f"the trajectory time step {dt * 1000.0:g} ms is not a positive number",
+                            hint="give --time-step-ms (or [sampling] time_step_ms) such as 4")
+    bad = [k for k, block in enumerate(blocks) if not (math.isfinite(block.duration) and block.duration >= 0)]
+    if bad:
+        # every time law gives a finite duration (compiler.timing); fail closed if one did not
+        raise PlanningError(f"motion block {bad[0] + 1} ({blocks[bad[0]].kind}) has no finite duration",
+                            hint="report this as a bug, with the drawing")
     total = sum(b.duration for b in blocks)
     n = int(math.floor(total / dt + 1e-9)) + 1
     t = np.arange(n) * dt

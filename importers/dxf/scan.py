@@ -23,6 +23,9 @@ _POW10_INT = np.array([10 ** k for k in range(20)], dtype=np.uint64)
 _POW10_FLOAT = np.array([10.0 ** k for k in range(23)])  # exact: 10^22 < 2^53 * 2^22
 _TWO53 = np.uint64(1 << 53)
 SAFE_MARGIN = 24  # bytes a word gather may read before a line start or after its end
+# the fast path works on files of at least this many bytes; shorter ones (`0\nEOF\n`) go to the
+# text path: every gather below indexes the word view, which is empty for a file under 8 bytes
+MIN_BYTES = 2 * SAFE_MARGIN + 16
 
 
 def words(data: bytes) -> np.ndarray:
@@ -58,6 +61,8 @@ def short_keys(word_view: np.ndarray, starts: np.ndarray, ends: np.ndarray):
     """A uint64 key per line that identifies its bytes exactly when it is 1..7 bytes long
     (content in the low bytes, the length in the top byte); `ok` is False for other lines."""
     width = ends - starts
+    if len(word_view) == 0:
+        return np.zeros(len(starts), dtype=np.uint64), np.zeros(len(starts), dtype=bool)
     ok = (width >= 1) & (width <= 7) & (starts + 8 <= len(word_view) + 7)
     if not ok.all():
         starts = np.where(ok, starts, 0)
@@ -86,6 +91,8 @@ def intern_lines(word_view: np.ndarray, cut, starts: np.ndarray, ends: np.ndarra
     count = len(starts)
     if count == 0:
         return []
+    if len(word_view) == 0:
+        return [cut(a, b) for a, b in zip(starts.tolist(), ends.tolist())]
     width = ends - starts
     ok = (width <= 32) & (starts + 40 <= len(word_view) + 7)
     safe_starts = np.where(ok, starts, 0)
@@ -177,7 +184,7 @@ def parse_decimals(buf: np.ndarray, word_view: np.ndarray, starts: np.ndarray, e
     count = len(starts)
     values = np.zeros(count)
     exact = np.zeros(count, dtype=bool)
-    if len(buf) < 2 * SAFE_MARGIN + 16:
+    if len(buf) < MIN_BYTES:
         return values, exact  # too short for the word reads around a line: all go to float()
     for lo in range(0, count, _CHUNK):
         hi = min(lo + _CHUNK, count)

@@ -249,6 +249,8 @@ def _fast_tags(data: bytes, header: dict, acadver, codepage, encoding, warnings)
     that do not decode, no 0/EOF near its end, a bad group code, ...): the text path then
     decides, with its exact messages. `encoding` must be one of _ASCII_CODECS, in which a
     newline byte is always a newline, so each line decodes on its own to its part of the text."""
+    if len(data) < scan.MIN_BYTES:
+        return None  # too short for the word gathers: the text path reads it
     if data.isascii():
         text, line_encoding = data.decode("ascii"), None
     else:
