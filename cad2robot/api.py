@@ -14,8 +14,10 @@ from cad2robot.core.files import write_atomically
 def load(path, **reader_options):
     """Read a CAD file (DXF or mesh, chosen by its suffix) into a `WeldProgram`.
 
-    `reader_options` are the readers' own (`chord_tol_mm`, `join_tol_mm`) and `workpiece`, mesh files
-    added to the drawing's faces (the part, fixtures: checked for collision). Raises `InputError`.
+    `reader_options` are the readers' own (`chord_tol_mm`, `join_tol_mm`), `workpiece`, mesh files
+    added to the drawing's faces (the part, fixtures: checked for collision), the limits against
+    hostile files (`max_file_mb`, `max_entities`, `max_block_depth`, `max_inserts`,
+    `max_coordinate_mm`) and `strict` (the first warning is an error). Raises `InputError`.
     """
     import importers
 
@@ -119,16 +121,19 @@ class CompileResult:
 
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, simulate: bool = False, force_target: bool = False, report=None, trajectory=None,
-            preview=None, progress=None, reader_options: dict | None = None) -> CompileResult:
+            preview=None, progress=None, reader_options: dict | None = None, warn=None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
     file fails none is left. `cell` is a loaded `Cell`; otherwise `cell_file` or the robot's
-    default cell is read. `report`, `trajectory` and `preview` are extra output paths.
+    default cell is read. `report`, `trajectory` and `preview` are extra output paths. `warn` is
+    called with the drawing's warning records once it is read, before anything is planned or written.
     """
     from compiler.report import report_text, trajectory_text
 
     program = load(path, **(reader_options or {}))
+    if warn is not None:
+        warn(program.warnings)
     if cell is None:
         cell = load_cell(robot, cell_file)
     choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
@@ -136,7 +141,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
     files = emit(planned, target, simulate, force_target=force_target)
     outputs: dict = {Path(out_dir) / name: data for name, data in files.items()}
     if report:
-        outputs[Path(report)] = report_text(planned.report).encode("utf-8")
+        outputs[Path(report)] = report_text(planned.report, program.warnings).encode("utf-8")
     if trajectory:
         outputs[Path(trajectory)] = trajectory_text(planned).encode("utf-8")
     if preview:

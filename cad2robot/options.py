@@ -25,11 +25,26 @@ def add_drawing_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workpiece", metavar="MESH", action="append", default=[],
                         help="a mesh of the part or fixtures (any format trimesh reads), in the drawing's units and "
                              "placement; its faces are checked for collision. May be given more than once")
+    from importers.limits import DEFAULT_LIMITS, LIMIT_OPTIONS
+
+    limits = parser.add_argument_group("limits against hostile files (raise one for a drawing meant to be that big)")
+    for name, (flag, what) in LIMIT_OPTIONS.items():
+        default = getattr(DEFAULT_LIMITS, name)
+        limits.add_argument(flag, dest=name, type=int if isinstance(default, int) else float, default=None,
+                            metavar="N", help=f"{what} (default {default:g})")
+    parser.add_argument("--strict", action="store_true",
+                        help="treat every warning (unitless drawing, R12 label, skipped block, ...) as an error (exit 2)")
 
 
 def reader_options(args: argparse.Namespace) -> dict:
     """The reader options of `add_drawing_arguments`, as `cad2robot.load` takes them."""
-    return {"chord_tol_mm": args.chord_tol_mm, "join_tol_mm": args.join_tol_mm, "workpiece": tuple(args.workpiece)}
+    from importers.limits import LIMIT_OPTIONS
+
+    options = {"chord_tol_mm": args.chord_tol_mm, "join_tol_mm": args.join_tol_mm, "workpiece": tuple(args.workpiece)}
+    options.update({name: getattr(args, name) for name in LIMIT_OPTIONS if getattr(args, name, None) is not None})
+    if getattr(args, "strict", False):
+        options["strict"] = True
+    return options
 
 
 def add_cell_arguments(parser: argparse.ArgumentParser) -> None:
@@ -43,6 +58,7 @@ def add_cell_arguments(parser: argparse.ArgumentParser) -> None:
 def cell_from_args(args: argparse.Namespace):
     """The Cell that the parsed `add_cell_arguments` flags ask for (through `cad2robot.load_cell`)."""
     from cad2robot.api import load_cell
+    from compiler.errors import CellError
 
     sections: dict[str, dict] = {}
     for dest, dotted, _ in CELL_FLAGS.values():
@@ -53,4 +69,13 @@ def cell_from_args(args: argparse.Namespace):
         sections.setdefault(section, {})[key] = value
         if dotted == "torch.approach_mm":
             sections[section]["retract_mm"] = value
-    return load_cell(getattr(args, "robot", None), getattr(args, "cell", None), **sections)
+    try:
+        return load_cell(getattr(args, "robot", None), getattr(args, "cell", None), **sections)
+    except CellError as error:
+        key = getattr(error, "override_key", None)
+        flag = next((f for f, (dest, dotted, _) in CELL_FLAGS.items()
+                     if dotted == key or (key == "torch.retract_mm" and dotted == "torch.approach_mm")), None)
+        if flag is None:
+            raise
+        value = getattr(args, CELL_FLAGS[flag][0])
+        raise CellError(f"{flag} {value:g}: {error.what}", hint=error.hint or "see `--help` for what it takes") from None

@@ -130,8 +130,9 @@ def _pose(origin_m, rotation) -> np.ndarray:
 
 
 class _Reader:
-    def __init__(self, data: dict, file: str, target_schemas: dict | None):
+    def __init__(self, data: dict, file: str, target_schemas: dict | None, overridden=frozenset()):
         self.data, self.file = data, file
+        self.overridden = overridden  # "section.key" given as overrides, not by the file
         self.target_schemas = target_schemas
         for section, body in data.items():
             if section == "targets":
@@ -189,6 +190,11 @@ class _Reader:
         return out
 
     def fail(self, key: str, what: str, hint: str | None = None):
+        if key in self.overridden:
+            # the value came from the caller (a CLI flag, a load_cell keyword), not from the file
+            error = CellError(f"override '{key}': {what}", hint=hint)
+            error.override_key, error.what = key, what
+            raise error
         raise CellError(f"key '{key}': {what}", file=self.file, hint=hint)
 
     def get(self, section: str, key: str, default=None):
@@ -287,7 +293,8 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
             continue
         section, _, key = dotted.rpartition(".")
         (data.setdefault(section, {}) if section else data)[key] = value
-    reader = _Reader(data, file, target_schemas)
+    reader = _Reader(data, file, target_schemas,
+                     frozenset(k for k, v in (overrides or {}).items() if v is not None))
 
     cell_robot = reader.get("", "robot")
     if robot_name is not None and cell_robot is not None:

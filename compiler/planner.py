@@ -21,6 +21,7 @@ from compiler.report import build_report
 from compiler.search import choose_configurations
 from compiler.trajectory import check_trajectory, sample_trajectory
 from compiler.transits import plan_transits
+from importers.errors import InputError
 from importers.ir import WeldProgram
 
 STAGES = ("ik_s", "margins_s", "toppra_s", "paths_s", "search_s", "checks_s", "transits_s", "motions_s", "trajectory_s",
@@ -34,8 +35,11 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     stats = dict.fromkeys(STAGES, 0.0)
     t_start = time.perf_counter()
     if not program.paths:
-        raise PlanningError("the drawing has no weld paths (no layer named WELD ...)", file=program.source_file,
-                            hint="put the seams on layers named like 'WELD 0 150 21.3 10 0'")
+        # bad input, not a failed check: nothing to plan (exit 2)
+        raise InputError("the drawing has no weld path: no curve lies on a layer named as a WELD label",
+                         file=program.source_file,
+                         hint="put the seams on layers named like 'WELD 0 150 21.3 10 0' (`cad2robot inspect` lists "
+                              "the layers read)")
     # which side of open faces the torch works from, when nothing else says: the robot's
     side_hint = (np.linalg.inv(cell.wobj) @ np.array([0.0, 0.0, 0.0, 1.0]))[:3]
     t0 = time.perf_counter()

@@ -20,13 +20,16 @@ from cad2robot.core.units import MM, rad_to_deg
 CSV_HEADER = ["t_s", "segment", "kind"] + [f"q{i}_deg" for i in range(1, 7)]
 
 
-def report_text(report: PlanReport) -> str:
-    """report.json: the plan's report (fields in docs/planner.md), 2-space indented."""
-    return json.dumps(report.to_dict(), indent=2, allow_nan=False, default=_plain) + "\n"
+def report_text(report: PlanReport, warnings=()) -> str:
+    """report.json: the plan's report (fields in docs/planner.md) and `warnings[]`, the drawing's
+    warning records (`WarningRecord.to_dict()`), 2-space indented."""
+    document = report.to_dict()
+    document["warnings"] = [w.to_dict() for w in warnings]
+    return json.dumps(document, indent=2, allow_nan=False, default=_plain) + "\n"
 
 
-def write_report(path, report: PlanReport) -> None:
-    write_text(path, report_text(report))
+def write_report(path, report: PlanReport, warnings=()) -> None:
+    write_text(path, report_text(report, warnings))
 
 
 def _plain(value):

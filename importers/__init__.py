@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Callable
 from pathlib import Path as _FilePath
@@ -12,6 +13,7 @@ from pathlib import Path as _FilePath
 from . import dxf, mesh
 from .drawing import Drawing
 from .errors import InputError
+from .limits import LIMIT_OPTIONS, ReaderLimits, raise_hint, reader_limits
 
 # Every reader takes the path (a str) and the chord tolerance in mm, and returns a `Drawing`.
 Reader = Callable[..., Drawing]
@@ -32,12 +34,18 @@ def _table(*formats: tuple[tuple[str, ...], Reader]) -> dict[str, Reader]:
 LOADERS: dict[str, Reader] = _table((dxf.SUFFIXES, dxf.read_dxf), (mesh.SUFFIXES, mesh.read_mesh))
 
 
-def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpiece=()):
+def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpiece=(), strict: bool = False, **limits):
     """Read a CAD file into a `WeldProgram`; InputError for an unknown suffix or bad content.
 
     `workpiece`: mesh files (any format trimesh reads) added to the drawing's faces, in the drawing's
-    units and placement (a mesh that says its units keeps them).
+    units and placement (a mesh that says its units keeps them). `limits` are the keywords of
+    `importers.limits.ReaderLimits` (`max_entities`, `max_inserts`, ...): a file beyond one is refused.
+    `strict`: the first warning (`WeldProgram.warnings`) is an InputError instead.
     """
+    unknown = sorted(set(limits) - set(LIMIT_OPTIONS))
+    if unknown:
+        raise TypeError(f"load() got unexpected keyword argument(s) {', '.join(unknown)}")
+    limits = reader_limits(str(path), **limits)
     suffix = _FilePath(path).suffix.lower()
     if suffix not in LOADERS:
         known = ", ".join(sorted(LOADERS))
@@ -50,17 +58,38 @@ def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpie
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
             raise InputError(f"{name} {value} mm is not a positive number", file=str(path),
                              hint="give a tolerance such as 0.01 mm")
-    if not _FilePath(path).is_file():
-        raise InputError("no such file", file=str(path), hint="check the path")
+    _check_file(_FilePath(path), limits)
     # imported here, not at the top: scipy (chaining) then loads with the first drawing, not
     # with every `import importers.ir` of the planner and the preview
     from .weld import build_program
 
-    drawing = LOADERS[suffix](str(path), chord_tol_mm=chord_tol_mm)
-    program = build_program(drawing, chord_tol_mm=chord_tol_mm, join_tol_mm=join_tol_mm)
+    reader = LOADERS[suffix]
+    options = {"limits": limits} if "limits" in inspect.signature(reader).parameters else {}
+    drawing = reader(str(path), chord_tol_mm=chord_tol_mm, **options)
+    program = build_program(drawing, chord_tol_mm=chord_tol_mm, join_tol_mm=join_tol_mm, limits=limits)
     for extra in workpiece:
         program = _with_workpiece(program, str(extra), drawing.scale_to_mm)
+    if strict and program.warnings:
+        error = program.warnings[0].as_error(InputError)
+        if len(program.warnings) > 1:
+            error = InputError(error.message + f" (and {len(program.warnings) - 1} more warning(s))", file=error.file,
+                               line=error.line, layer=error.layer, hint=error.hint)
+        raise error
     return program
+
+
+def _check_file(path: _FilePath, limits: ReaderLimits) -> None:
+    """The input is a readable file within the size limit (a directory says so)."""
+    if path.is_dir():
+        raise InputError("is a directory, not a drawing", file=str(path), hint="give the path of a CAD file in it")
+    if not path.is_file():
+        if path.exists():
+            raise InputError("is not a regular file", file=str(path), hint="give the path of a CAD file")
+        raise InputError("no such file", file=str(path), hint="check the path")
+    size_mb = path.stat().st_size / 1e6
+    if size_mb > limits.max_file_mb:
+        raise InputError(f"the file is {size_mb:.1f} MB, more than the limit of {limits.max_file_mb:g} MB",
+                         file=str(path), hint=raise_hint("max_file_mb", limits))
 
 
 def _with_workpiece(program, file: str, drawing_mm_per_unit: float):

@@ -46,4 +46,4 @@ class Drawing:
     encoding: str  # Python codec used for text
     layers: tuple[str, ...] = ()  # LAYER table entries, exactly as named
     skipped: dict[str, int] = field(default_factory=dict)  # entity type -> count not read
-    warnings: tuple[str, ...] = ()
+    warnings: tuple = ()  # WarningRecord (the DXF reader) or plain text that names its own place

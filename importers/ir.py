@@ -138,4 +138,4 @@ class WeldProgram:
     paths: tuple[Path, ...]
     workpiece: Workpiece
     skipped: dict[str, int] = field(default_factory=dict)  # entity type -> count not read
-    warnings: tuple[str, ...] = ()
+    warnings: tuple = ()  # cad2robot.core.errors.WarningRecord: what the readers noticed, with its place

@@ -12,9 +12,12 @@ from .errors import InputError
 from .ir import WeldLabel
 from cad2robot.core.units import mm_to_m
 
-# WELD must be followed by a separator (space or the `_` of R12-strict exports) or end the
-# name: `WELDING_TABLE` is a workpiece layer.
-_WELD_WORD = re.compile(r"WELD(?=[ _]|$)", re.IGNORECASE)
+# A layer that starts with WELD and then anything but a letter must be a label (`WELD0 ...`,
+# `WELD-1 ...` are refused, not read as workpiece); `WELDING_TABLE` is a workpiece layer. The
+# fields are separated by any run of Unicode whitespace (tab, no-break space, ...) or, in the
+# R12-strict form, by `_`.
+_WELD_START = re.compile(r"WELD(?![^\W\d_])", re.IGNORECASE)  # WELD not followed by a letter
+_WELD_WORD = re.compile(r"WELD(?=[\s_]|$)", re.IGNORECASE)
 _NUMBER = re.compile(r"[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?")
 _NON_FINITE = re.compile(r"[+-]?(?:nan|inf|infinity)", re.IGNORECASE)
 
@@ -26,19 +29,8 @@ _R12_HINT = (
 
 
 def is_weld_layer(name: str) -> bool:
-    """True when the layer name starts with the word WELD (any case), i.e. must be a label."""
-    return _WELD_WORD.match(name.lstrip(" ")) is not None
-
-
-def looks_like_label(name: str) -> bool:
-    """A workpiece layer that a user may have meant as a label (`WELD0 ...`, `weld-1 ...`)."""
-    stripped = name.lstrip(" ")
-    return (
-        not is_weld_layer(stripped)
-        and stripped[:4].upper() == "WELD"
-        and len(stripped) > 4
-        and not stripped[4].isalpha()
-    )
+    """True when the layer name starts with WELD (any case) not followed by a letter: it must be a label."""
+    return _WELD_START.match(name.lstrip()) is not None
 
 
 def label_or_none(name: str, *, file: str | None = None, line: int | None = None) -> WeldLabel | None:
@@ -52,13 +44,17 @@ def parse_label(name: str, *, file: str | None = None, line: int | None = None) 
     def fail(message: str, hint: str = f"write it as '{_FORM}'") -> InputError:
         return InputError(message, file=file, line=line, layer=name, hint=hint)
 
-    stripped = name.strip(" ")
+    stripped = name.strip()
     match = _WELD_WORD.match(stripped)
     if match is None:
+        if _WELD_START.match(stripped):
+            raise fail(f"the layer starts with {stripped[:4]!r} but has {stripped[4:5]!r} where a space must follow "
+                       "WELD", f"write it as '{_FORM}', or rename the layer if it is workpiece (a workpiece layer "
+                       "must not start with WELD)")
         raise fail("not a WELD label: the layer name must start with the word WELD")
     rest = stripped[match.end():]
-    underscore = rest.startswith("_") and " " not in rest
-    tokens = [t for t in re.split(r"_+" if underscore else r" +", rest) if t != ""]
+    underscore = rest.startswith("_") and not any(ch.isspace() for ch in rest)
+    tokens = [t for t in re.split(r"_+" if underscore else r"\s+", rest) if t != ""]
 
     if underscore and not (len(tokens) in (5, 6) and all(_NUMBER.fullmatch(t) for t in tokens)):
         if tokens and all(t.isdigit() for t in tokens) and len(tokens) > 6:
@@ -114,5 +110,5 @@ def parse_label(name: str, *, file: str | None = None, line: int | None = None) 
 
 def uses_underscores(label: WeldLabel) -> bool:
     """The label was read from the `_`-separated R12 form (its decimals may have been lost)."""
-    stripped = label.text.strip(" ")
+    stripped = label.text.strip()
     return len(stripped) > 4 and stripped[4] == "_"

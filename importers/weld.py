@@ -16,7 +16,9 @@ from scipy.spatial import cKDTree
 from .drawing import Drawing, DrawingCurve
 from .errors import InputError
 from .ir import LayerSummary, Path, Segment, SegmentKind, WeldLabel, WeldProgram, Workpiece
-from .labels import is_weld_layer, looks_like_label, parse_label, uses_underscores
+from .limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
+from .labels import is_weld_layer, label_or_none, uses_underscores
+from cad2robot.core.errors import WarningRecord
 from cad2robot.core.units import mm_to_m
 
 DEFAULT_CHORD_TOL_MM = 0.01
@@ -55,32 +57,42 @@ def build_program(
     *,
     chord_tol_mm: float = DEFAULT_CHORD_TOL_MM,
     join_tol_mm: float = DEFAULT_JOIN_TOL_MM,
+    limits: ReaderLimits = DEFAULT_LIMITS,
 ) -> WeldProgram:
-    """Turn a drawing into weld paths and the workpiece; InputError on a bad label or branch."""
+    """Turn a drawing into weld paths and the workpiece; InputError on a bad label or branch, or on
+    geometry beyond `limits.max_coordinate_mm` (checked before anything is flattened)."""
     if not (chord_tol_mm > 0 and join_tol_mm > 0):
         raise InputError(
             f"chord tolerance {chord_tol_mm} mm and join tolerance {join_tol_mm} mm must be positive",
             file=drawing.file,
         )
-    warnings = list(drawing.warnings)
-    if drawing.units == "unitless" and not any("unitless" in w.lower() for w in warnings):
-        warnings.append(f"{drawing.file}: the drawing has no units ($INSUNITS 0 or absent): read as millimetres")
+    file = drawing.file
+    # a reader's warnings are records (or plain text, which keeps its own place)
+    warnings = [w if isinstance(w, WarningRecord) else WarningRecord(str(w), source="reader") for w in drawing.warnings]
+
+    def warn(text, line=None, layer=None):
+        warnings.append(WarningRecord(text, file, line, layer, "paths"))
+
+    if drawing.units == "unitless" and not any("unitless" in str(w).lower() for w in warnings):
+        warn("the drawing has no units ($INSUNITS 0 or absent): read as millimetres")
 
     labels: dict[str, WeldLabel | None] = {}
     drawn: list[_Drawn] = []
     layer_entities: dict[str, int] = defaultdict(int)
     layer_length: dict[str, float] = defaultdict(float)
     edges = []
-    suspicious: list[str] = []
+    first_line: dict[str, int | None] = {}
     for index, curve in enumerate(drawing.curves):
         if curve.layer not in labels:
-            weld = is_weld_layer(curve.layer)
-            labels[curve.layer] = (
-                parse_label(curve.layer, file=drawing.file, line=curve.source.line) if weld else None
-            )
-            if not weld and looks_like_label(curve.layer):
-                suspicious.append(curve.layer)
+            first_line[curve.layer] = curve.source.line
+            labels[curve.layer] = label_or_none(curve.layer, file=drawing.file, line=curve.source.line)
         label = labels[curve.layer]
+        extent = _checked(curve, drawing.file, lambda: float(curve.primitive.extent()))
+        if not extent <= limits.max_coordinate_mm:
+            raise InputError(f"the {curve.kind} reaches {extent:.4g} mm from the origin, beyond the limit of "
+                             f"{limits.max_coordinate_mm:g} mm", file=drawing.file, line=curve.source.line,
+                             layer=curve.layer, hint="check the drawing's units and the entity; "
+                             + raise_hint("max_coordinate_mm", limits))
         length_mm = _checked(curve, drawing.file, lambda: float(curve.primitive.length))
         if label is None:
             layer_entities[curve.layer] += 1
@@ -88,33 +100,29 @@ def build_program(
             edges.append(_readonly(mm_to_m(np.asarray(curve.points_mm, dtype=float))))
             continue
         if length_mm <= join_tol_mm:
-            warnings.append(f"{curve.source.describe()}: zero-length entity on a WELD layer ignored")
+            warn(f"zero-length {curve.kind} on a WELD layer ignored", curve.source.line, curve.layer)
             continue
         drawn.append(_Drawn(index, curve, label))
 
-    for layer in suspicious:
-        warnings.append(
-            f"layer {layer!r} is read as workpiece: a WELD label needs a space after WELD"
-        )
     for layer, label in labels.items():
         if label is not None and uses_underscores(label):
-            warnings.append(
-                f"layer {layer!r} was read with '_' separators: if an R12 export wrote it, "
-                "its decimals may be lost; check the values or save as R2000 or later"
-            )
+            warn("the label was read with '_' separators: if an R12 export wrote it, its decimals may be lost; "
+                 "check the values or save as R2000 or later", first_line[layer], layer)
 
     faces_mm = np.asarray(drawing.faces, dtype=float).reshape(-1, 3, 3)
     face_layers = tuple(drawing.face_layers)
+    _check_extent(drawing, faces_mm, limits)
     layer_faces: dict[str, int] = defaultdict(int)
     weld_faces = 0
     for layer in face_layers:
         layer_faces[layer] += 1
         weld_faces += is_weld_layer(layer)
     if weld_faces:
-        warnings.append(f"{weld_faces} face(s) on WELD layers are not paths: kept as workpiece")
-    weld_points = sum(1 for layer, _ in drawing.points if is_weld_layer(layer))
+        layer = next(layer for layer in face_layers if is_weld_layer(layer))
+        warn(f"{weld_faces} face(s) on WELD layers are not paths: kept as workpiece", layer=layer)
+    weld_points = [layer for layer, _ in drawing.points if is_weld_layer(layer)]
     if weld_points:
-        warnings.append(f"{weld_points} POINT entities on WELD layers are not paths: ignored")
+        warn(f"{len(weld_points)} POINT entities on WELD layers are not paths: ignored", layer=weld_points[0])
 
     chains = _chains(drawn, join_tol_mm, drawing.file)
     paths = []
@@ -123,18 +131,16 @@ def build_program(
         paths.append(path)
         first = chain[0][0]
         where = f"path {number} (starting with the {first.where()})"
+
+        def path_warning(text, first=first):
+            warn(text, first.curve.source.line, first.curve.layer)
+
+        # a path without a drawn approach or escape is no warning: the planner generates them, as
+        # documented (`inspect` lists such paths; `check` shows the generated moves)
         if not path.welds:
-            warnings.append(f"{where} has no weld segment: it is an arc-off move only")
-            continue
-        missing = [name for name, present in (("approach", path.has_approach), ("escape", path.has_escape))
-                   if not present]
-        if missing:
-            them = "them" if len(missing) == 2 else "one"
-            warnings.append(
-                f"{where} has no {' and no '.join(missing)}: the planner generates {them} along the torch axis"
-            )
+            path_warning(f"{where} has no weld segment: it is an arc-off move only")
     if not drawn:
-        warnings.append(f"{drawing.file}: no WELD layer holds a path: nothing to weld")
+        warn("no WELD layer holds a path: nothing to weld")
 
     names = sorted(set(layer_entities) | set(layer_faces))
     workpiece = Workpiece(
@@ -154,6 +160,23 @@ def build_program(
         skipped=dict(drawing.skipped),
         warnings=tuple(warnings),
     )
+
+
+def _check_extent(drawing: Drawing, faces_mm: np.ndarray, limits: ReaderLimits) -> None:
+    """Faces and points within +-max_coordinate_mm and finite (curves are checked one by one)."""
+    for what, values, layers in (("3DFACE", faces_mm.reshape(-1, 9), drawing.face_layers),
+                                 ("POINT", np.array([p for _, p in drawing.points]).reshape(-1, 3),
+                                  [layer for layer, _ in drawing.points])):
+        if not len(values):
+            continue
+        worst = np.max(np.abs(values), axis=1)
+        bad = np.flatnonzero(~(worst <= limits.max_coordinate_mm))
+        if len(bad):
+            k = int(bad[0])
+            reach = "is not finite" if not np.isfinite(worst[k]) else f"reaches {worst[k]:.4g} mm from the origin"
+            raise InputError(f"a {what} {reach}, beyond the limit of {limits.max_coordinate_mm:g} mm "
+                             f"({len(bad)} such)", file=drawing.file, layer=layers[k],
+                             hint="check the drawing's units; " + raise_hint("max_coordinate_mm", limits))
 
 
 def _checked(curve: DrawingCurve, file: str, compute):

@@ -186,6 +186,12 @@ class Emitter:
         """
         return [step.error for step in self.steps if isinstance(step, Unsupported)]
 
+    @staticmethod
+    def place(motion: Motion) -> dict:
+        """The drawing place of a motion (file, DXF line, layer) as an error's keywords; empty when generated."""
+        src = motion.source
+        return {} if src is None else {"file": src.file, "line": src.line, "layer": src.layer}
+
     def where(self, motion: Motion, index: int) -> str:
         text_ = f"motion {index + 1} ({motion.role.value} {motion.kind.value})"
         if motion.source is not None:

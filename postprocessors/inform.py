@@ -196,16 +196,18 @@ class InformEmitter(Emitter):
         return problems
 
     def arc_problems(self, step) -> list[EmitError]:
-        values, where = step.values, self.where(step.motion, step.index)
+        values, place = step.values, self.place(step.motion)
+        # with the drawing's place known, say it once, as the error's place (file:line, layer)
+        where = f"motion {step.index + 1}" if place else self.where(step.motion, step.index)
         problems = []
         if not CURRENT_RANGE_A[0] <= round(values.current_a) <= CURRENT_RANGE_A[1]:
             problems.append(EmitError(f"{where}: weld current {values.current_a} A is outside the NX100's ARCON "
                                       f"range {CURRENT_RANGE_A[0]:g}..{CURRENT_RANGE_A[1]:g} A",
-                                      hint="fix the WELD label"))
+                                      hint="fix the WELD label", **place))
         if not VOLTAGE_RANGE_V[0] <= round(values.voltage_v, 1) <= VOLTAGE_RANGE_V[1]:
             problems.append(EmitError(f"{where}: weld voltage {values.voltage_v} V is outside the NX100's ARCON "
                                       f"range {VOLTAGE_RANGE_V[0]:g}..{VOLTAGE_RANGE_V[1]:g} V",
-                                      hint="fix the WELD label"))
+                                      hint="fix the WELD label", **place))
         return problems
 
     # ---------------------------------------------------------------- values

@@ -49,7 +49,9 @@ def test_a_closed_pipe_is_not_an_error(tmp_path):
     proc.wait(timeout=60)
     assert head.startswith(b"{")
     assert proc.returncode == 0, err
-    assert err == b""
+    # only the drawing's one warning (it has no header: unitless), nothing about the pipe
+    assert err.decode().splitlines() == [f"cad2robot inspect: warning: {drawing}: no $INSUNITS in the header: the "
+                                         "drawing is unitless, read as millimetres"]
 
 
 def test_version_is_the_distributions(capsys):

@@ -593,7 +593,7 @@ def test_invalid_utf8_is_replaced_with_a_warning_naming_the_line(tmp_path):
     data = text.encode().replace(b"L\x00", b"L\xff")
     d = read_text(tmp_path, data)
     assert d.curves[0].layer == "L\ufffd"
-    assert any(f"line {line_of(text, 'L' + chr(0)) + 1}:" in w for w in d.warnings)
+    assert any(w.line == line_of(text, 'L' + chr(0)) + 1 and "U+FFFD" in w.text for w in d.warnings)
 
 
 @pytest.mark.parametrize("text", ["1_5", "\uff11\uff12", "\u0661"])
@@ -611,4 +611,4 @@ def test_minsert_grid_bomb_of_an_empty_block_is_refused(tmp_path):
     src = dxf(text, header=mm_header(), blocks=block("E", ""))
     with pytest.raises(InputError) as info:
         read_text(tmp_path, src)
-    assert "INSERT expansion" in str(info.value) and info.value.line == line_of(src, "MINSERT")
+    assert "block placements" in str(info.value) and "--max-inserts" in str(info.value) and info.value.line == line_of(src, "MINSERT")

@@ -107,7 +107,7 @@ def test_missing_approach_and_escape_are_marked(tmp_path, capsys):
     status, out, _ = run(capsys, weld_only_glb(tmp_path / "seam.glb"))
     assert status == 0
     assert "path 1: no approach and no escape" in out
-    assert "warning: path 1" in out
+    assert "warning" not in out
     status, out, _ = run(capsys, tmp_path / "seam.glb", "--json")
     path = json.loads(out)["paths"][0]
     assert path["has_approach"] is False and path["has_escape"] is False

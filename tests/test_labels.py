@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from importers.errors import InputError
-from importers.labels import is_weld_layer, label_or_none, looks_like_label, parse_label
+from importers.labels import is_weld_layer, label_or_none, parse_label
 
 
 def test_book_labels_read_in_si_units():
@@ -99,8 +99,23 @@ def test_workpiece_layers_are_not_labels():
     assert is_weld_layer("weld_1_0_0_100_0") and is_weld_layer("WELD 0 1 1 1 1")
 
 
-def test_near_miss_layer_names_are_flagged():
-    assert looks_like_label("WELD0 150 21 10 0")
-    assert looks_like_label("WELD-1 0 0 100 0")
-    assert not looks_like_label("WELDING_TABLE")
-    assert not looks_like_label("WELD 0 150 21 10 0")
+@pytest.mark.parametrize("name", ["WELD0 150 21 10 0", "WELD-1 0 0 100 0", "weld.0 150 21 10 0", "WELD#1"])
+def test_near_miss_layer_names_are_errors_naming_the_layer_not_workpiece(name):
+    # a layer that starts with WELD and no letter after it is meant as a label: refusing it
+    # beats dropping the seam into the workpiece without a word
+    assert is_weld_layer(name)
+    with pytest.raises(InputError) as caught:
+        label_or_none(name, file="f.dxf", line=3)
+    text = str(caught.value)
+    assert f"f.dxf:3, layer {name!r}" in text and f"has {name[4]!r} where a space must follow WELD" in text
+    assert "rename the layer" in text
+
+
+@pytest.mark.parametrize("space", ["\t", "\u00a0", "\u2007", "\u202f", "\u3000", "\u2003", " \t ", "\x0b"])
+def test_any_unicode_whitespace_separates_the_fields(space):
+    name = space.join(["WELD", "0", "150.5", "21.3", "10", "2"])
+    label = label_or_none(name)
+    assert label is not None and label.text == name
+    assert (label.type, label.current_a, label.voltage_v, label.wire_feed_m_min) == (0, 150.5, 21.3, None)
+    assert (label.speed_m_s, label.zone_m) == pytest.approx((0.010, 0.002))
+    assert label_or_none(space + name + space) is not None  # around the label too

@@ -10,6 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import importers
+from importers.limits import ReaderLimits
+from cad2robot.core.errors import WarningRecord
 from importers import dxf, load, mesh
 from importers.drawing import Drawing, DrawingCurve
 from importers.errors import InputError
@@ -93,7 +95,7 @@ def test_one_arc_off_end_drawn_towards_the_weld_is_the_approach():
     path = program.paths[0]
     assert summary(path) == [(A, P0, P1, False), (W, P1, P2, True)]
     assert path.has_approach and not path.has_escape
-    assert any("no escape" in w for w in program.warnings)
+    assert program.warnings == ()  # a generated escape is the documented rule, not a warning
 
 
 def test_one_arc_off_end_drawn_away_from_the_weld_is_the_escape():
@@ -101,7 +103,7 @@ def test_one_arc_off_end_drawn_away_from_the_weld_is_the_escape():
     path = program.paths[0]
     assert summary(path) == [(W, P2, P1, False), (E, P1, P0, False)]
     assert not path.has_approach and path.has_escape
-    assert any("no approach" in w for w in program.warnings)
+    assert program.warnings == ()
 
 
 def test_weld_only_chain_keeps_the_first_entity_direction():
@@ -110,10 +112,7 @@ def test_weld_only_chain_keeps_the_first_entity_direction():
     path = program.paths[0]
     assert summary(path) == [(W, P1, mid, True), (W, mid, P2, False)]
     assert not path.has_approach and not path.has_escape
-    assert [w for w in program.warnings if "no approach" in w] == [
-        f"path 1 (starting with the LINE on layer {WELD!r} at line 20) has no approach and no escape: "
-        "the planner generates them along the torch axis"
-    ]
+    assert program.warnings == ()
 
 
 def test_arc_off_between_welds_is_transit():
@@ -222,16 +221,19 @@ def test_workpiece_summary_in_metres():
 
 def test_warnings():
     program = build_program(
-        drawing(("WELD0 150 21 10 0", line(P1, P2)), ("WELD_1_0_0_100_0", line(P0, P1)), (WELD, line(P2, P2)),
+        drawing(("WELDING TABLE", line(P1, P2)), ("WELD_1_0_0_100_0", line(P0, P1)), (WELD, line(P2, P2)),
                 units="unitless", points=((WELD, np.zeros(3)),))
     )
-    text = " | ".join(program.warnings)
+    assert all(isinstance(w, WarningRecord) and w.file == "t.dxf" for w in program.warnings)
+    text = " | ".join(map(str, program.warnings))
     assert "no units" in text
-    assert "'WELD0 150 21 10 0' is read as workpiece" in text
-    assert "'WELD_1_0_0_100_0' was read with '_' separators" in text
+    r12 = [w for w in program.warnings if "'_' separators" in w.text]
+    assert len(r12) == 1 and r12[0].layer == "WELD_1_0_0_100_0" and "decimals may be lost" in r12[0].text
     assert "zero-length" in text and "POINT" in text
     assert "no weld segment" in text
-    assert program.workpiece.layers["WELD0 150 21 10 0"].entities == 1
+    assert program.workpiece.layers["WELDING TABLE"].entities == 1
+    with pytest.raises(InputError, match="'WELD0 150 21 10 0': the layer starts with 'WELD' but has '0'"):
+        build_program(drawing(("WELD0 150 21 10 0", line(P1, P2))))
 
 
 def test_bad_label_error_points_at_the_first_entity_of_the_layer():
@@ -274,7 +276,8 @@ def test_load_reads_a_drawing_with_the_suffix_reader_then_builds_the_program_onc
     (tmp_path / "a.PART").write_text("")
     program = load(tmp_path / "a.PART", chord_tol_mm=0.5, join_tol_mm=0.25)
     assert calls == [(str(tmp_path / "a.PART"), 0.5)]
-    assert built == [{"chord_tol_mm": 0.5, "join_tol_mm": 0.25}]
+    assert [{k: v for k, v in b.items() if k != "limits"} for b in built] == [{"chord_tol_mm": 0.5, "join_tol_mm": 0.25}]
+    assert built[0]["limits"] == ReaderLimits()
     assert [s.kind for s in program.paths[0].segments] == [A, W, W]
     # the common checks come before any reader runs
     with pytest.raises(InputError, match="not a positive number"):

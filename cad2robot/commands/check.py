@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import sys
 
+from cad2robot.commands import print_warnings
 from cad2robot.options import add_cell_arguments, add_drawing_arguments, cell_from_args, reader_options
 from compiler.errors import PlanningError
 from cad2robot.progress import Progress
@@ -24,6 +25,7 @@ def run(args) -> int:
     from cad2robot.api import load, plan
 
     program = load(args.file, **reader_options(args))
+    print_warnings("check", program.warnings)
     cell = cell_from_args(args)
     progress = Progress()
     try:
@@ -33,14 +35,14 @@ def run(args) -> int:
         for line in failure_lines(error):
             print(line)
         if args.report and getattr(error, "report", None) is not None:
-            write_report(args.report, error.report)
+            write_report(args.report, error.report, program.warnings)
         print(f"cad2robot check: {len(error.failures)} check(s) failed; no program can be made from this plan",
               file=sys.stderr)
         return error.exit_code
     progress.close()
     print(segment_table(planned.report))
     if args.report:
-        write_report(args.report, planned.report)
+        write_report(args.report, planned.report, program.warnings)
     if args.trajectory:
         write_trajectory(args.trajectory, planned)
     return 0

@@ -5,6 +5,7 @@ Fail closed and atomic: nothing is written unless planning and emitting both suc
 
 from __future__ import annotations
 
+from cad2robot.commands import print_warnings
 from cad2robot.options import add_cell_arguments, add_drawing_arguments, cell_from_args, reader_options
 from cad2robot.progress import Progress
 
@@ -31,7 +32,7 @@ def run(args) -> int:
         result = compile(args.file, robot=args.robot, target=args.target, out_dir=args.output_dir,
                          cell=cell_from_args(args), simulate=args.simulate, force_target=args.force_target,
                          report=args.report, trajectory=args.trajectory, preview=args.preview, progress=progress,
-                         reader_options=reader_options(args))
+                         reader_options=reader_options(args), warn=lambda found: print_warnings("compile", found))
     finally:
         progress.close()
     report = result.planned.report

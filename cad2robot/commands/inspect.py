@@ -5,6 +5,7 @@ A table for people, or the JSON form documented in docs/ir.md (millimetres, stab
 
 from __future__ import annotations
 
+from cad2robot.commands import print_warnings
 from cad2robot.options import add_drawing_arguments, reader_options
 
 import json
@@ -29,6 +30,7 @@ def add_arguments(parser) -> None:
 
 def run(args) -> int:
     program = load(args.file, **reader_options(args))
+    print_warnings("inspect", program.warnings)
     text = dumps(program_json(program)) if args.json else table(program, args.verbose)
     print(text)
     sys.stdout.flush()  # a closed pipe (`| head`) is handled once, in cad2robot/cli.py
@@ -140,7 +142,7 @@ def program_json(program: WeldProgram) -> dict:
             "faces": int(len(program.workpiece.faces_m)),
         },
         "skipped": dict(sorted(program.skipped.items())),
-        "warnings": list(program.warnings),
+        "warnings": [w.to_dict() for w in program.warnings],
     }
 
 
@@ -158,7 +160,7 @@ def _fixed(value: float, digits: int) -> str:
 
 
 def table(program: WeldProgram, verbose: bool = False) -> str:
-    """Readable summary: one row per segment, then what is missing, the workpiece, warnings."""
+    """Readable summary: one row per segment, then what is missing, the workpiece, the warning count."""
     header = ("path", "seg", "kind", "layer", "length mm", "speed mm/s", "zone mm", "current A", "voltage V",
               "wire m/min")
     rows = []
@@ -201,5 +203,6 @@ def table(program: WeldProgram, verbose: bool = False) -> str:
             )
     if program.skipped:
         lines.append("skipped: " + ", ".join(f"{k} {v}" for k, v in sorted(program.skipped.items())))
-    lines.extend(f"warning: {w}" for w in program.warnings)
+    if program.warnings:
+        lines.append(f"{len(program.warnings)} warning(s), printed on stderr")
     return "\n".join(lines)

@@ -5,6 +5,7 @@ Plans like `check` (fail closed), then serves a meshcat page on 127.0.0.1 until 
 
 from __future__ import annotations
 
+from cad2robot.commands import print_warnings
 from cad2robot.options import add_cell_arguments, add_drawing_arguments, cell_from_args, reader_options
 from cad2robot.preview import PreviewError
 
@@ -26,6 +27,7 @@ def run(args) -> int:
     from cad2robot.api import load, plan
 
     program = load(args.file, **reader_options(args))
+    print_warnings("preview", program.warnings)
     cell = cell_from_args(args)
     planned = plan(program, cell)
     if args.html:

@@ -62,6 +62,11 @@ class Curve:
     def start(self) -> np.ndarray:
         return self.evaluate(np.array([0.0]))[0]
 
+    def extent(self) -> float:
+        """An upper bound of |coordinate| over the curve, from its defining data (no flattening:
+        a reader checks it against its coordinate limit before anything is sampled)."""
+        return float(np.max(np.abs(self.evaluate(np.linspace(0.0, 1.0, 65)))))
+
     @property
     def end(self) -> np.ndarray:
         return self.evaluate(np.array([1.0]))[0]
@@ -129,6 +134,9 @@ class Line(Curve):
     def end(self):
         return self.p1
 
+    def extent(self) -> float:
+        return float(max(np.max(np.abs(self.start)), np.max(np.abs(self.end))))
+
     @property
     def length(self) -> float:
         return _norm(self.p1 - self.p0)
@@ -192,6 +200,9 @@ class Arc(Curve):
     @property
     def start(self):
         return self.start_point
+
+    def extent(self) -> float:
+        return float(np.max(np.abs(self.center)) + self.radius)
 
     @property
     def length(self) -> float:
@@ -268,6 +279,9 @@ class Ellipse(Curve):
     def _t(self, u):
         return self.t0 + np.asarray(u, dtype=float).reshape(-1, 1) * (self.t1 - self.t0)
 
+    def extent(self) -> float:
+        return float(np.max(np.abs(self.center)) + np.linalg.norm(self.u_axis) + np.linalg.norm(self.v_axis))
+
     @property
     def length(self) -> float:
         """Gauss-Legendre quadrature of |dp/dt| over pieces of at most pi/8 (smooth integrand)."""
@@ -332,6 +346,9 @@ class Polyline(Curve):
     def end(self):
         return self.points[-1]
 
+    def extent(self) -> float:
+        return float(np.max(np.abs(self.points)))
+
     @property
     def length(self) -> float:
         return float(self._s[-1])
@@ -378,6 +395,9 @@ class Composite(Curve):
     @property
     def end(self):
         return self.pieces[-1].end
+
+    def extent(self) -> float:
+        return max(piece.extent() for piece in self.pieces)
 
     @property
     def length(self) -> float:
@@ -612,6 +632,10 @@ class Spline(Curve):
         t = (a[:, None] + (b - a)[:, None] * _GL_X[None, :]).reshape(-1)
         speed = np.linalg.norm(self._deriv_t(t), axis=1).reshape(len(a), -1)
         return speed @ _GL_W * (b - a)
+
+    def extent(self) -> float:
+        # a NURBS curve with positive weights lies in the convex hull of its control points
+        return float(np.max(np.abs(self.control_points)))
 
     @property
     def length(self) -> float:

@@ -13,14 +13,14 @@ import numpy as np
 
 from ..drawing import Drawing, DrawingCurve
 from ..errors import InputError
+from cad2robot.core.errors import WarningRecord
 from ..ir import Source
+from ..limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
 from . import entities as ent
 from .batch import PAPER, batch_entities
 from .scan import key_text
 from .tags import Tags, decode_escapes, load_tags, units_of
 
-_MAX_EXPANDED = 5_000_000  # entities produced by INSERT expansion before we refuse (block bombs)
-_MAX_DEPTH = 64
 _PATH_KINDS = ("LINE", "ARC", "CIRCLE", "ELLIPSE", "LWPOLYLINE", "POLYLINE", "SPLINE", "HELIX")
 _new = object.__new__
 
@@ -89,8 +89,9 @@ class _Block:
 
 
 class _Reader:
-    def __init__(self, tags: Tags, file: str, chord_tol: float, scale: float):
+    def __init__(self, tags: Tags, file: str, chord_tol: float, scale: float, limits: ReaderLimits = DEFAULT_LIMITS):
         self.tags = tags
+        self.limits = limits
         self.codes = tags.codes
         self.values = tags.values
         self.names = tags.names
@@ -108,7 +109,6 @@ class _Reader:
         self.warnings: list[str] = list(tags.warnings)
         self.blocks: dict[str, _Block] = {}
         self.layers: list[str] = []
-        self.expanded = 0
         self.paper_space = 0
         self.base_matrix = np.diag([scale, scale, scale, 1.0])
 
@@ -116,6 +116,9 @@ class _Reader:
     def error(self, message, pair=None, hint=None, layer=None):
         line = None if pair is None else 2 * pair + 1
         return InputError(message, file=self.file, line=line, layer=layer, hint=hint)
+
+    def warn(self, text: str, pair=None, layer=None) -> None:
+        self.warnings.append(WarningRecord(text, self.file, None if pair is None else 2 * pair + 1, layer, "dxf"))
 
     def layer(self, raw: str) -> str:
         name = self.layer_names.get(raw)
@@ -195,9 +198,10 @@ class _Reader:
         out = []
         for k0, k1 in entity_ranges:
             self.read_entities(k0, k1, out, model_space=True)
+        self.check_expansion(out)
         self.emit_all(out, self.base_matrix, None, ())
         if self.paper_space:
-            self.warnings.append(f"{self.paper_space} paper-space entities left out")
+            self.warn(f"{self.paper_space} paper-space entities left out")
 
     def read_tables(self, k0, k1):
         values, zeros, codes, names = self.values, self.zeros, self.codes, self.names
@@ -239,7 +243,7 @@ class _Reader:
             if end >= k1 or names[end].strip() != "ENDBLK":
                 raise self.error(f"block {name!r} has no ENDBLK", i, hint="the file is damaged: export it again")
             if name in self.blocks:
-                self.warnings.append(f"block {name!r} is defined twice; the last definition is used")
+                self.warn(f"block {name!r} is defined twice; the last definition is used", i)
             self.blocks[name] = _Block(name, base, k + 1, end, 2 * i + 1, bool(flags & 4))
             k = end + 1
 
@@ -409,8 +413,8 @@ class _Reader:
         if flags & 16:  # polygon mesh of m x n vertices
             grid = [v[:3] for v in verts]
             if m_count < 1 or n_count < 1 or len(grid) != m_count * n_count:
-                self.warnings.append(f"line {2 * s + 1}: polygon mesh with {len(grid)} vertices for "
-                                     f"{m_count} x {n_count} left out")
+                self.warn(f"polygon mesh with {len(grid)} vertices for {m_count} x {n_count} left out", s,
+                          self.layer(layer))
                 self.skipped["POLYLINE (mesh)"] = self.skipped.get("POLYLINE (mesh)", 0) + 1
                 return
             g = np.array(grid, dtype=float).reshape(m_count, n_count, 3)
@@ -427,7 +431,7 @@ class _Reader:
         if flags & 4:  # spline-fit: keep the fitted vertices, drop the frame (flag 16)
             verts = [v for v in verts if not v[4] & 16]
         if not verts:
-            self.warnings.append(f"line {2 * s + 1}: POLYLINE without vertices left out")
+            self.warn("POLYLINE without vertices left out", s, self.layer(layer))
             return
         closed = bool(flags & 1)
         if flags & 8:  # 3D polyline: WCS vertices, straight pieces
@@ -470,6 +474,64 @@ class _Reader:
                 if key.casefold() == folded:
                     return value
         return block
+
+    def placed_block(self, data):
+        """The block an INSERT places, or None when it places nothing (undefined, external, zero scale)."""
+        block = self.find_block(data[0])
+        if block is None or block.xref or min(abs(v) for v in data[2]) < 1e-300:
+            return None
+        return block
+
+    def check_expansion(self, top) -> None:
+        """Count what the INSERTs of `top` expand to on the block graph, before placing anything:
+        entities, placements and nesting depth (each block's totals once, memoised), so a cyclic or
+        exponential block tree is refused in time linear in the file, at the INSERT that exceeds."""
+        limits = self.limits
+        totals: dict[int, tuple[int, int, int]] = {}  # id(block) -> (entities, placements, depth)
+        open_blocks: list[str] = []
+
+        def count(protos, chain) -> tuple[int, int, int]:
+            entities = placements = depth = 0
+            for proto in protos:
+                if proto[0] != "INSERT":
+                    entities += 1
+                    continue
+                data, s = proto[5], proto[3]
+                block = self.placed_block(data)
+                if block is None:
+                    continue
+                if block.name in open_blocks:
+                    cycle = " -> ".join(open_blocks[open_blocks.index(block.name):] + [block.name])
+                    raise self.error(f"block {block.name!r} inserts itself ({cycle})", s,
+                                     hint="break the cycle of block references in the drawing")
+                if len(chain) >= limits.max_block_depth:
+                    raise self.error(f"blocks are nested deeper than {limits.max_block_depth} levels "
+                                     f"({' -> '.join(chain + (block.name,))})", s,
+                                     hint=raise_hint("max_block_depth", limits) + ", or explode some blocks")
+                inner = totals.get(id(block))
+                if inner is None:
+                    open_blocks.append(block.name)
+                    inner = totals[id(block)] = count(self.block_protos(block), chain + (block.name,))
+                    open_blocks.pop()
+                copies = data[4] * data[5]
+                entities += copies * inner[0]
+                placements += copies * (1 + inner[1])
+                depth = max(depth, 1 + inner[2])
+                if placements > limits.max_inserts:
+                    raise self.error(f"the INSERTs of block {block.name!r} make more than {limits.max_inserts} "
+                                     "block placements (nested blocks multiply)", s,
+                                     hint=raise_hint("max_inserts", limits) + ", or explode the nested blocks")
+                if entities > limits.max_entities:
+                    raise self.error(f"the INSERTs of block {block.name!r} expand to more than "
+                                     f"{limits.max_entities} entities", s,
+                                     hint=raise_hint("max_entities", limits) + ", or explode the nested blocks")
+            return entities, placements, depth
+
+        entities, _, _ = count(top, ())
+        if entities > limits.max_entities:
+            raise self.error(f"the drawing has more than {limits.max_entities} entities",
+                             top[min(limits.max_entities, len(top) - 1)][3],
+                             hint=raise_hint("max_entities", limits))
 
     # -- placing --------------------------------------------------------------------------
     def emit_all(self, protos, matrix, parent_layer, path):
@@ -515,26 +577,20 @@ class _Reader:
             chain = " -> ".join(path + (name,))
             raise self.error(f"block {name!r} inserts itself ({chain})", s,
                              hint="break the cycle of block references in the drawing")
-        if len(path) >= _MAX_DEPTH:
-            raise self.error(f"blocks nested deeper than {_MAX_DEPTH} levels", s, hint="explode some blocks")
         block = self.find_block(name)
         if block is None:
-            self.warnings.append(f"line {2 * s + 1}: INSERT of undefined block {name!r} left out")
+            self.warn(f"INSERT of undefined block {name!r} left out", s, layer)
             self.skipped["INSERT"] = self.skipped.get("INSERT", 0) + 1
             return
         if block.xref:
-            self.warnings.append(f"line {2 * s + 1}: external reference {name!r} cannot be read, left out")
+            self.warn(f"external reference {name!r} cannot be read, left out", s, layer)
             self.skipped["INSERT"] = self.skipped.get("INSERT", 0) + 1
             return
         sx, sy, sz = scales
         if abs(sx) < 1e-300 or abs(sy) < 1e-300 or abs(sz) < 1e-300:
-            self.warnings.append(f"line {2 * s + 1}: INSERT of {name!r} with a zero scale left out")
+            self.warn(f"INSERT of {name!r} with a zero scale left out", s, layer)
             return
-        protos = self.block_protos(block)
-        self.expanded += max(1, len(protos)) * cols * rows  # an empty block still costs its grid
-        if self.expanded > _MAX_EXPANDED:
-            raise self.error(f"INSERT expansion gives more than {_MAX_EXPANDED} entities", s,
-                             hint="explode or simplify the nested blocks")
+        protos = self.block_protos(block)  # counted by check_expansion before any placing
         c, sn = math.cos(rotation), math.sin(rotation)
         rot = np.array([[c, -sn, 0.0], [sn, c, 0.0], [0.0, 0.0, 1.0]])
         a = np.eye(3) if ocs is None else ocs
@@ -599,10 +655,11 @@ _PARSERS = set(_SIMPLE) | {"LWPOLYLINE", "SPLINE", "HELIX", "POLYLINE", "INSERT"
 SUFFIXES = (".dxf",)  # what `importers.load` reads with `read_dxf`
 
 
-def read_dxf(path, *, chord_tol_mm: float = 0.01) -> Drawing:
+def read_dxf(path, *, chord_tol_mm: float = 0.01, limits: ReaderLimits = DEFAULT_LIMITS) -> Drawing:
     """Read an ASCII DXF file (R12 ... R2018) into a `Drawing` in WCS millimetres.
 
-    Raises `InputError` (with file and line) for anything that cannot be read as given.
+    Raises `InputError` (with file and line) for anything that cannot be read as given, or that
+    exceeds `limits` (entities after block expansion, nesting depth, block placements).
     """
     file = str(path)
     if not chord_tol_mm > 0:
@@ -619,9 +676,9 @@ def read_dxf(path, *, chord_tol_mm: float = 0.01) -> Drawing:
         tags = load_tags(data, file)
         del data
         units, scale, warning = units_of(tags, file)
-        reader = _Reader(tags, file, float(chord_tol_mm), scale)
+        reader = _Reader(tags, file, float(chord_tol_mm), scale, limits)
         if warning:
-            reader.warnings.append(warning)
+            reader.warnings.append(WarningRecord(warning, file, tags.insunits_line, None, "dxf"))
         reader.run()
     except RecursionError:
         raise InputError("blocks nested too deeply to read", file=file, hint="explode some blocks") from None

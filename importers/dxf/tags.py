@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
+from cad2robot.core.errors import WarningRecord
 from . import scan
 
 BINARY_SENTINEL = b"AutoCAD Binary DXF"
@@ -314,7 +315,7 @@ def load_tags(data: bytes, file: str) -> Tags:
     codepage = header.get("$DWGCODEPAGE", "")
     encoding, warning = codec_for(acadver, codepage)
     if warning:
-        warnings.append(warning)
+        warnings.append(WarningRecord(warning, file, None, None, "dxf"))
     if _ascii_compatible(encoding):
         fast = _fast_tags(data, header, acadver, codepage, encoding, warnings)
         if fast is not None:
@@ -323,7 +324,8 @@ def load_tags(data: bytes, file: str) -> Tags:
         text = data.decode(encoding)
     except UnicodeDecodeError as error:
         bad_line = data.count(b"\n", 0, error.start) + 1
-        warnings.append(f"line {bad_line}: bytes that are not valid {encoding} were replaced by U+FFFD")
+        warnings.append(WarningRecord(f"bytes that are not valid {encoding} were replaced by U+FFFD", file, bad_line,
+                                      None, "dxf"))
         text = data.decode(encoding, errors="replace")
     if "\r" in text:
         text = text.replace("\r\n", "\n")
@@ -362,7 +364,7 @@ def load_tags(data: bytes, file: str) -> Tags:
             # report a misplaced line (non-integer group code) before the missing last value
             odd_tail = (len(lines), lines.pop().strip())
         else:
-            warnings.append("no 0/EOF record: the file may be truncated")
+            warnings.append(WarningRecord("no 0/EOF record: the file may be truncated", file, len(lines), None, "dxf"))
 
     table = _CodeTable()
     values = lines[1::2]
