@@ -6,6 +6,7 @@ produces a `Drawing` and comes through `build_program`.
 
 from __future__ import annotations
 
+import math
 from collections import defaultdict
 
 import numpy as np
@@ -200,12 +201,28 @@ def _readonly(array: np.ndarray) -> np.ndarray:
     return array
 
 
-def _nodes(drawn: list[_Drawn], join_tol_mm: float) -> np.ndarray:
+def _nodes(drawn: list[_Drawn], join_tol_mm: float, file: str) -> np.ndarray:
     """Node id of every end point (2 per curve, start then end); ends within tolerance merge."""
     ends = np.empty((2 * len(drawn), 3))
     for k, item in enumerate(drawn):
         ends[2 * k] = item.curve.primitive.start
         ends[2 * k + 1] = item.curve.primitive.end
+    # Any two ends in one cube of edge join_tol / sqrt(3) merge, so more than 4 in one cube is a
+    # branch whatever the rest: refuse it before the pair search, which grows with the square of
+    # the ends crowding one place (4096 copies of a weld stacked by nested INSERTs: 3e7 pairs)
+    cells = np.floor(ends / (join_tol_mm / math.sqrt(3.0))).astype(np.int64)
+    _, inverse, counts = np.unique(cells, axis=0, return_inverse=True, return_counts=True)
+    if len(counts) and counts.max() > 4:
+        crowded = np.flatnonzero(inverse.reshape(-1) == int(np.argmax(counts)))
+        first = drawn[crowded[0] // 2].curve
+        named = "; ".join(drawn[k // 2].where() for k in crowded[:4])
+        point = ends[crowded[0]]
+        raise InputError(
+            f"{len(crowded)} path ends meet at ({point[0]:.3f}, {point[1]:.3f}, {point[2]:.3f}) mm, so the path "
+            f"branches or is drawn several times: {named} ...",
+            file=file, line=first.source.line, layer=first.layer,
+            hint="draw each path once, as one chain: at most two entities may meet at a point (AutoCAD: OVERKILL)",
+        )
     pairs = cKDTree(ends).query_pairs(join_tol_mm, output_type="ndarray")
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(ends), len(ends)))
     # transitive: a run of ends each within the tolerance of the next is one node
@@ -217,7 +234,7 @@ def _chains(drawn: list[_Drawn], join_tol_mm: float, file: str) -> list[list[tup
     """Chains of (curve, reversed) in travel order, ordered by their earliest entity."""
     if not drawn:
         return []
-    ids = _nodes(drawn, join_tol_mm)
+    ids = _nodes(drawn, join_tol_mm, file)
     at_node: dict[int, list[tuple[_Drawn, bool]]] = defaultdict(list)  # node -> (curve, at_end)
     for k, item in enumerate(drawn):
         item.start_node, item.end_node = int(ids[2 * k]), int(ids[2 * k + 1])

@@ -517,12 +517,13 @@ class _Reader:
                 entities += copies * inner[0]
                 placements += copies * (1 + inner[1])
                 depth = max(depth, 1 + inner[2])
+                inside = f" in block {' -> '.join(reversed(chain))}" if chain else ""
                 if placements > limits.max_inserts:
-                    raise self.error(f"the INSERTs of block {block.name!r} make more than {limits.max_inserts} "
+                    raise self.error(f"the INSERTs of block {block.name!r}{inside} make more than {limits.max_inserts} "
                                      "block placements (nested blocks multiply)", s,
                                      hint=raise_hint("max_inserts", limits) + ", or explode the nested blocks")
                 if entities > limits.max_entities:
-                    raise self.error(f"the INSERTs of block {block.name!r} expand to more than "
+                    raise self.error(f"the INSERTs of block {block.name!r}{inside} expand to more than "
                                      f"{limits.max_entities} entities", s,
                                      hint=raise_hint("max_entities", limits) + ", or explode the nested blocks")
             return entities, placements, depth
