@@ -47,6 +47,8 @@ def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpie
         raise TypeError(f"load() got unexpected keyword argument(s) {', '.join(unknown)}")
     limits = reader_limits(str(path), **limits)
     suffix = _FilePath(path).suffix.lower()
+    if _FilePath(path).is_dir():
+        raise InputError("is a directory, not a drawing", file=str(path), hint="give the path of a CAD file in it")
     if suffix not in LOADERS:
         known = ", ".join(sorted(LOADERS))
         raise InputError(
@@ -79,9 +81,7 @@ def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpie
 
 
 def _check_file(path: _FilePath, limits: ReaderLimits) -> None:
-    """The input is a readable file within the size limit (a directory says so)."""
-    if path.is_dir():
-        raise InputError("is a directory, not a drawing", file=str(path), hint="give the path of a CAD file in it")
+    """The input is a readable file within the size limit."""
     if not path.is_file():
         if path.exists():
             raise InputError("is not a regular file", file=str(path), hint="give the path of a CAD file")
