@@ -88,7 +88,7 @@ def _check_file(path: _FilePath, limits: ReaderLimits) -> None:
         raise InputError("no such file", file=str(path), hint="check the path")
     size_mb = path.stat().st_size / 1e6
     if size_mb > limits.max_file_mb:
-        raise InputError(f"the file is {size_mb:.1f} MB, more than the limit of {limits.max_file_mb:g} MB",
+        raise InputError(f"the file is {size_mb:.3g} MB, more than the limit of {limits.max_file_mb:g} MB",
                          file=str(path), hint=raise_hint("max_file_mb", limits))
 
 

@@ -50,8 +50,7 @@ def reader_limits(file: str | None = None, **given) -> ReaderLimits:
         if not ok:
             kind = "a positive whole number" if integer else "a positive number"
             raise InputError(f"{flag} {value!r} ({what}) is not {kind}", file=file,
-                             hint=f"give {flag} {getattr(DEFAULT_LIMITS, name):g} or more (the default), "
-                                  f"or `{name}=` to cad2robot.load")
+                             hint=f"the default is {flag} {getattr(DEFAULT_LIMITS, name):g}")
         values[name] = int(value) if integer else float(value)
     return ReaderLimits(**values)
 

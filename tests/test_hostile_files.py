@@ -193,7 +193,7 @@ def test_the_file_size_limit(tmp_path, capsys):
     size_mb = path.stat().st_size / 1e6
     with pytest.raises(InputError) as caught:
         cad2robot.load(path, max_file_mb=size_mb / 2)
-    assert f"the file is {size_mb:.1f} MB, more than the limit" in str(caught.value)
+    assert f"the file is {size_mb:.3g} MB, more than the limit" in str(caught.value)
     assert caught.value.file == str(path) and "--max-file-mb" in str(caught.value)
     assert main(["inspect", str(path), "--max-file-mb", str(size_mb / 2)]) == 2
     assert main(["inspect", str(path), "--max-file-mb", str(size_mb * 2)]) == 0
