@@ -106,7 +106,8 @@ def test_every_problem_of_the_program_is_said_on_one_line_with_status_4(monkeypa
     err = capsys.readouterr().err
     lines = [line for line in err.splitlines() if line.strip()]
     assert len(lines) == 1 and "Traceback" not in err
-    assert "2 problems: (1) motion 4 (weld linear)" in lines[0] and "weld current 1500.0 A" in lines[0]
+    assert "2 problems: (1) samples/book_weld.dxf:120, layer 'WELD 0 150.0 21.3 10 0': motion 4: weld current 1500.0 A" \
+        in lines[0]
     assert "; (2) samples/book_weld.dxf:160" in lines[0] and "0.01 mm/s is below" in lines[0]
 
 
@@ -127,7 +128,7 @@ def test_report_and_trajectory_beside_the_program(fake_plan, tmp_path):
     assert run("--robot", "hp6", "-o", str(tmp_path), "--report", str(tmp_path / "r.json"),
                "--trajectory", str(tmp_path / "t.csv"), "--simulate") == 0
     assert sorted(p.name for p in tmp_path.iterdir()) == ["BOOK_WEL.JBI", "r.json", "t.csv"]
-    assert json.loads((tmp_path / "r.json").read_text()) == fake_plan["planned"].report.to_dict()
+    assert json.loads((tmp_path / "r.json").read_text()) == {**fake_plan["planned"].report.to_dict(), "warnings": []}
     lines = (tmp_path / "t.csv").read_text().splitlines()
     assert lines[0] == "t_s,segment,kind,q1_deg,q2_deg,q3_deg,q4_deg,q5_deg,q6_deg"
     assert len(lines) == 1 + len(fake_plan["planned"].trajectory.t)

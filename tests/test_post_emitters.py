@@ -617,7 +617,8 @@ def test_jbi_reports_every_problem_of_a_program_at_once():
     assert "0.05 mm/s is below" in error.problems[1] and "DXF" not in error.problems[1]
     assert error.problems[1].startswith("samples/book_weld.dxf:120, layer 'WELD 0 150.0 21.3 10 0'")
     assert "weld voltage 60.0 V is outside the NX100's ARCON range" in error.problems[2]
-    assert error.problems[2].startswith("motion 5 (weld circular) from layer 'WELD 0 160 22 6.5 8 0'")
+    # the drawing's place once, as the error's own (file:line, layer), then the motion
+    assert error.problems[2].startswith("samples/book_weld.dxf:140, layer 'WELD 0 160 22 6.5 8 0': motion 5: weld voltage")
     message = str(error)
     assert "\n" not in message
     assert message.startswith(f"3 problems: (1) {error.problems[0]}; (2) {error.problems[1]}; (3) ")
