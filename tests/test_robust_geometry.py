@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import logging
 import math
+import os
 
 import numpy as np
 import pytest
@@ -27,9 +28,9 @@ from compiler.timing import ConstantAccelerationMove, toppra_move
 from support import degenerate as dg
 
 ROBOTS = ("irb1400", "irb140", "hp6", "irb1500")
-# CI-sized: few examples, derandomised (the same cases every run), shrinking bounded by the phases
-# (explicit examples, generation, then a shrink only when a case fails)
-CI = settings(max_examples=10, deadline=None, derandomize=True, database=None,
+# CI-sized: few examples (CAD2ROBOT_PROPERTY_EXAMPLES for a longer hunt), derandomised (the same
+# cases every run), no example database; a shrink runs only when a case fails
+CI = settings(max_examples=int(os.environ.get("CAD2ROBOT_PROPERTY_EXAMPLES", "10")), deadline=None, derandomize=True, database=None,
               suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
               phases=[Phase.explicit, Phase.generate, Phase.shrink])
 
