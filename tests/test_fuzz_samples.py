@@ -119,3 +119,24 @@ def _one_line_error(command: str, err: str, what: str) -> None:
     assert len(errors) == 1 or (command == "check" and "check(s) failed" in err), (what, err)
     assert others == [], (what, err)
     assert "Traceback" not in err, (what, err)
+
+
+def test_every_short_file_reads_or_is_a_project_error(samples_dir, tmp_path):
+    # the files under 64 bytes go to the text path: `0/EOF` alone once raised IndexError in the
+    # numpy scan, whose word gathers index an empty view (issue 12)
+    import importers
+    from cad2robot.core.errors import Cad2RobotError
+
+    data = (samples_dir / "book_linear_weld.dxf").read_bytes()
+    rng = random.Random(12)
+    alphabet = b"0123456789\n\r -.EOFSECTIONLINE"
+    cases = [data[:n] for n in range(0, 200)] + [data[-n:] for n in range(1, 120)]
+    cases += [b"0\nEOF\n", b" 0\nEOF\n", b"0\r\nEOF\r\n", b"0\nEOF", b"999\nEOF\n0\nEOF\n"]
+    cases += [bytes(rng.choice(alphabet) for _ in range(rng.randint(0, 100))) for _ in range(400)]
+    path = tmp_path / "short.dxf"
+    for case in cases:
+        path.write_bytes(case)
+        try:
+            importers.load(path)
+        except Cad2RobotError as error:
+            assert error.file == str(path) and "\n" not in str(error), case
