@@ -20,6 +20,7 @@ from .ir import LayerSummary, Path, Segment, SegmentKind, WeldLabel, WeldProgram
 from .limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
 from .labels import is_weld_layer, label_or_none, uses_underscores
 from cad2robot.core.errors import WarningRecord
+from cad2robot.core.curves import Line, Polyline
 from cad2robot.core.units import mm_to_m
 
 DEFAULT_CHORD_TOL_MM = 0.01
@@ -81,30 +82,31 @@ def build_program(
     drawn: list[_Drawn] = []
     layer_entities: dict[str, int] = defaultdict(int)
     layer_length: dict[str, float] = defaultdict(float)
-    edges = []
+    edges, edge_curves = [], []
     first_line: dict[str, int | None] = {}
     for index, curve in enumerate(drawing.curves):
         if curve.layer not in labels:
             first_line[curve.layer] = curve.source.line
             labels[curve.layer] = label_or_none(curve.layer, file=drawing.file, line=curve.source.line)
         label = labels[curve.layer]
-        extent = _checked(curve, drawing.file, lambda: float(curve.primitive.extent()))
-        if not extent <= limits.max_coordinate_mm:
-            raise InputError(f"the {curve.kind} reaches {extent:.4g} mm from the origin, beyond the limit of "
-                             f"{limits.max_coordinate_mm:g} mm", file=drawing.file, line=curve.source.line,
-                             layer=curve.layer, hint="check the drawing's units and the entity; "
-                             + raise_hint("max_coordinate_mm", limits))
         length_mm = _checked(curve, drawing.file, lambda: float(curve.primitive.length))
+        if label is not None or not isinstance(curve.primitive, _STRAIGHT):
+            # a curve's flattening grows with its size: check its extent before it is flattened
+            extent = _checked(curve, drawing.file, lambda: float(curve.primitive.extent()))
+            if not extent <= limits.max_coordinate_mm:
+                raise _too_far(curve, extent, file, limits)
         if label is None:
             layer_entities[curve.layer] += 1
             layer_length[curve.layer] += mm_to_m(length_mm)
             edges.append(_readonly(mm_to_m(np.asarray(curve.points_mm, dtype=float))))
+            edge_curves.append(curve)
             continue
         if length_mm <= join_tol_mm:
             warn(f"zero-length {curve.kind} on a WELD layer ignored", curve.source.line, curve.layer)
             continue
         drawn.append(_Drawn(index, curve, label))
 
+    _check_edges(edges, edge_curves, file, limits)  # straight workpiece curves, in one go
     for layer, label in labels.items():
         if label is not None and uses_underscores(label):
             warn("the label was read with '_' separators: if an R12 export wrote it, its decimals may be lost; "
@@ -161,6 +163,27 @@ def build_program(
         skipped=dict(drawing.skipped),
         warnings=tuple(warnings),
     )
+
+
+_STRAIGHT = (Line, Polyline)  # flattened to their own vertices: nothing grows with their size
+
+
+def _too_far(curve: DrawingCurve, extent_mm: float, file: str, limits: ReaderLimits) -> InputError:
+    reach = "is not finite" if not np.isfinite(extent_mm) else f"reaches {extent_mm:.4g} mm from the origin"
+    return InputError(f"the {curve.kind} {reach}, beyond the limit of {limits.max_coordinate_mm:g} mm", file=file,
+                      line=curve.source.line, layer=curve.layer,
+                      hint="check the drawing's units and the entity; " + raise_hint("max_coordinate_mm", limits))
+
+
+def _check_edges(edges: list, curves: list, file: str, limits: ReaderLimits) -> None:
+    """The flattened workpiece curves (m) within the coordinate limit; the first one beyond it is the error."""
+    if not edges:
+        return
+    worst = np.max(np.abs(np.concatenate(edges)), axis=1)
+    bad = np.flatnonzero(~(worst <= mm_to_m(limits.max_coordinate_mm)))
+    if len(bad):
+        k = int(np.searchsorted(np.cumsum([len(e) for e in edges]), bad[0], side="right"))
+        raise _too_far(curves[k], float(worst[bad[0]]) / mm_to_m(1.0), file, limits)
 
 
 def _check_extent(drawing: Drawing, faces_mm: np.ndarray, limits: ReaderLimits) -> None:
