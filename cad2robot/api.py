@@ -15,9 +15,11 @@ def load(path, *, detect_seams: bool = False, label: str | None = None, cell=Non
     """Read a CAD file (DXF or mesh, chosen by its suffix) into a `WeldProgram`.
 
     `reader_options` are the readers' own (`chord_tol_mm`, `join_tol_mm`, `units` of a mesh that
-    carries none) and `workpiece`, mesh files added to the drawing's faces (the part, fixtures:
-    checked for collision). `detect_seams`: find the seams where the mesh's parts touch, welded with
-    `label` (default: the cell's `[seams] default_label`), with the `cell`'s `[seams]` limits
+    carries none), `workpiece`, mesh files added to the drawing's faces (the part, fixtures:
+    checked for collision), the limits against hostile files (`max_file_mb`, `max_entities`,
+    `max_block_depth`, `max_inserts`, `max_coordinate_mm`) and `strict` (the first warning is an
+    error). `detect_seams`: find the seams where the mesh's parts touch, welded with `label`
+    (default: the cell's `[seams] default_label`), with the `cell`'s `[seams]` limits
     (docs/seams.md). Raises `InputError`.
     """
     import dataclasses
@@ -182,26 +184,30 @@ def refuse_overwriting_another_program(outputs: dict) -> None:
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, simulate: bool = False, force_target: bool = False, report=None, trajectory=None,
             preview=None, progress=None, reader_options: dict | None = None, name: str | None = None,
-            main: bool = False) -> CompileResult:
+            main: bool = False, warn=None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
     file fails none is left; a program file that would replace another program is refused
     (`OutputError`). `cell` is a loaded `Cell`; otherwise `cell_file` or the robot's default cell is
     read. `name` / `main` as in `emit`. `report`, `trajectory` and `preview` are extra output paths.
+    `warn` is called with the drawing's warning records once it is read, before anything is planned
+    or written.
     """
     from compiler.report import report_text, trajectory_text
 
     if cell is None:
         cell = load_cell(robot, cell_file)
     program = load(path, cell=cell, **(reader_options or {}))
+    if warn is not None:
+        warn(program.warnings)
     choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
     planned = plan(program, cell, progress=progress)
     files = emit(planned, target, simulate, force_target=force_target, name=name, main=main)
     outputs: dict = {Path(out_dir) / file: data for file, data in files.items()}
     refuse_overwriting_another_program(outputs)
     if report:
-        outputs[Path(report)] = report_text(planned.report).encode("utf-8")
+        outputs[Path(report)] = report_text(planned.report, program.warnings).encode("utf-8")
     if trajectory:
         outputs[Path(trajectory)] = trajectory_text(planned).encode("utf-8")
     if preview:

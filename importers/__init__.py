@@ -5,6 +5,7 @@
 
 from __future__ import annotations
 
+import inspect
 import math
 from collections.abc import Callable
 from pathlib import Path as _FilePath
@@ -13,6 +14,7 @@ from . import dxf, mesh
 from .drawing import Drawing
 from .errors import InputError
 from .seams import SeamSettings
+from .limits import LIMIT_OPTIONS, ReaderLimits, raise_hint, reader_limits
 
 # Every reader takes the path (a str) and the chord tolerance in mm, and returns a `Drawing`.
 Reader = Callable[..., Drawing]
@@ -34,15 +36,23 @@ LOADERS: dict[str, Reader] = _table((dxf.SUFFIXES, dxf.read_dxf), (mesh.SUFFIXES
 
 
 def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpiece=(), units: str | None = None,
-         seams: SeamSettings | None = None):
+         seams: SeamSettings | None = None, strict: bool = False, **limits):
     """Read a CAD file into a `WeldProgram`; InputError for an unknown suffix or bad content.
 
     `workpiece`: mesh files (any format trimesh reads) added to the drawing's faces, in the drawing's
     units and placement (a mesh that says its units keeps them). `units`: the unit of a mesh file
     that carries none (OBJ, PLY, STL, OFF; default mm). `seams`: find the seams between the mesh's
-    parts (`importers.seams`, docs/seams.md) and weld them with `seams.label`.
+    parts (`importers.seams`, docs/seams.md) and weld them with `seams.label`. `limits` are the
+    keywords of `importers.limits.ReaderLimits` (`max_entities`, `max_inserts`, ...): a file beyond
+    one is refused. `strict`: the first warning (`WeldProgram.warnings`) is an InputError instead.
     """
+    unknown = sorted(set(limits) - set(LIMIT_OPTIONS))
+    if unknown:
+        raise TypeError(f"load() got unexpected keyword argument(s) {', '.join(unknown)}")
+    limits = reader_limits(str(path), **limits)
     suffix = _FilePath(path).suffix.lower()
+    if _FilePath(path).is_dir():
+        raise InputError("is a directory, not a drawing", file=str(path), hint="give the path of a CAD file in it")
     if suffix not in LOADERS:
         known = ", ".join(sorted(LOADERS))
         raise InputError(
@@ -54,25 +64,28 @@ def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpie
         if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0):
             raise InputError(f"{name} {value} mm is not a positive number", file=str(path),
                              hint="give a tolerance such as 0.01 mm")
-    if not _FilePath(path).is_file():
-        raise InputError("no such file", file=str(path), hint="check the path")
+    _check_file(_FilePath(path), limits)
     # imported here, not at the top: scipy (chaining) then loads with the first drawing, not
     # with every `import importers.ir` of the planner and the preview
     from .weld import build_program
 
+    reader = LOADERS[suffix]
     mesh_options = {}
     if units is not None:
         mesh_options["units"] = units
     if seams is not None:
         _check_seam_label(seams, str(path))
         mesh_options["seams"] = seams
-    if mesh_options and LOADERS[suffix] is not mesh.read_mesh:
+    if mesh_options and reader is not mesh.read_mesh:
         asked = " and ".join(f for f, o in (("--units", "units"), ("--detect-seams", "seams")) if o in mesh_options)
         raise InputError(f"{asked} applies to mesh files, not {suffix} drawings", file=str(path),
                          hint="a DXF says its own units and draws its seams on WELD layers")
-    drawing = LOADERS[suffix](str(path), chord_tol_mm=chord_tol_mm, **mesh_options)
-    program = build_program(drawing, chord_tol_mm=chord_tol_mm, join_tol_mm=join_tol_mm)
-    if LOADERS[suffix] is mesh.read_mesh and not program.paths:
+    options = dict(mesh_options)
+    if "limits" in inspect.signature(reader).parameters:
+        options["limits"] = limits
+    drawing = reader(str(path), chord_tol_mm=chord_tol_mm, **options)
+    program = build_program(drawing, chord_tol_mm=chord_tol_mm, join_tol_mm=join_tol_mm, limits=limits)
+    if reader is mesh.read_mesh and not program.paths:
         raise InputError(
             "the mesh has no seams: no line geometry is named with a WELD label",
             file=str(path),
@@ -81,7 +94,25 @@ def load(path, *, chord_tol_mm: float = 0.01, join_tol_mm: float = 0.01, workpie
         )
     for extra in workpiece:
         program = _with_workpiece(program, str(extra), drawing.scale_to_mm)
+    if strict and program.warnings:
+        error = program.warnings[0].as_error(InputError)
+        if len(program.warnings) > 1:
+            error = InputError(error.message + f" (and {len(program.warnings) - 1} more warning(s))", file=error.file,
+                               line=error.line, layer=error.layer, hint=error.hint)
+        raise error
     return program
+
+
+def _check_file(path: _FilePath, limits: ReaderLimits) -> None:
+    """The input is a readable file within the size limit."""
+    if not path.is_file():
+        if path.exists():
+            raise InputError("is not a regular file", file=str(path), hint="give the path of a CAD file")
+        raise InputError("no such file", file=str(path), hint="check the path")
+    size_mb = path.stat().st_size / 1e6
+    if size_mb > limits.max_file_mb:
+        raise InputError(f"the file is {size_mb:.3g} MB, more than the limit of {limits.max_file_mb:g} MB",
+                         file=str(path), hint=raise_hint("max_file_mb", limits))
 
 
 def _with_workpiece(program, file: str, drawing_mm_per_unit: float):

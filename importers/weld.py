@@ -6,6 +6,7 @@ produces a `Drawing` and comes through `build_program`.
 
 from __future__ import annotations
 
+import math
 from collections import defaultdict
 
 import numpy as np
@@ -16,7 +17,10 @@ from scipy.spatial import cKDTree
 from .drawing import Drawing, DrawingCurve
 from .errors import InputError
 from .ir import LayerSummary, Path, Segment, SegmentKind, WeldLabel, WeldProgram, Workpiece
-from .labels import is_weld_layer, looks_like_label, parse_label, uses_underscores
+from .limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
+from .labels import is_weld_layer, label_or_none, uses_underscores
+from cad2robot.core.errors import WarningRecord
+from cad2robot.core.curves import Line, Polyline
 from cad2robot.core.units import mm_to_m
 
 DEFAULT_CHORD_TOL_MM = 0.01
@@ -55,65 +59,72 @@ def build_program(
     *,
     chord_tol_mm: float = DEFAULT_CHORD_TOL_MM,
     join_tol_mm: float = DEFAULT_JOIN_TOL_MM,
+    limits: ReaderLimits = DEFAULT_LIMITS,
 ) -> WeldProgram:
-    """Turn a drawing into weld paths and the workpiece; InputError on a bad label or branch."""
+    """Turn a drawing into weld paths and the workpiece; InputError on a bad label or branch, or on
+    geometry beyond `limits.max_coordinate_mm` (checked before anything is flattened)."""
     if not (chord_tol_mm > 0 and join_tol_mm > 0):
         raise InputError(
             f"chord tolerance {chord_tol_mm} mm and join tolerance {join_tol_mm} mm must be positive",
             file=drawing.file,
         )
-    warnings = list(drawing.warnings)
-    if drawing.units == "unitless" and not any("unitless" in w.lower() for w in warnings):
-        warnings.append(f"{drawing.file}: the drawing has no units ($INSUNITS 0 or absent): read as millimetres")
+    file = drawing.file
+    # a reader's warnings are records (or plain text, which keeps its own place)
+    warnings = [w if isinstance(w, WarningRecord) else WarningRecord(str(w), source="reader") for w in drawing.warnings]
+
+    def warn(text, line=None, layer=None):
+        warnings.append(WarningRecord(text, file, line, layer, "paths"))
+
+    if drawing.units == "unitless" and not any("unitless" in str(w).lower() for w in warnings):
+        warn("the drawing has no units ($INSUNITS 0 or absent): read as millimetres")
 
     labels: dict[str, WeldLabel | None] = {}
     drawn: list[_Drawn] = []
     layer_entities: dict[str, int] = defaultdict(int)
     layer_length: dict[str, float] = defaultdict(float)
-    edges = []
-    suspicious: list[str] = []
+    edges, edge_curves = [], []
+    first_line: dict[str, int | None] = {}
     for index, curve in enumerate(drawing.curves):
         if curve.layer not in labels:
-            weld = is_weld_layer(curve.layer)
-            labels[curve.layer] = (
-                parse_label(curve.layer, file=drawing.file, line=curve.source.line) if weld else None
-            )
-            if not weld and looks_like_label(curve.layer):
-                suspicious.append(curve.layer)
+            first_line[curve.layer] = curve.source.line
+            labels[curve.layer] = label_or_none(curve.layer, file=drawing.file, line=curve.source.line)
         label = labels[curve.layer]
         length_mm = _checked(curve, drawing.file, lambda: float(curve.primitive.length))
+        if label is not None or not isinstance(curve.primitive, _STRAIGHT):
+            # a curve's flattening grows with its size: check its extent before it is flattened
+            extent = _checked(curve, drawing.file, lambda: float(curve.primitive.extent()))
+            if not extent <= limits.max_coordinate_mm:
+                raise _too_far(curve, extent, file, limits)
         if label is None:
             layer_entities[curve.layer] += 1
             layer_length[curve.layer] += mm_to_m(length_mm)
             edges.append(_readonly(mm_to_m(np.asarray(curve.points_mm, dtype=float))))
+            edge_curves.append(curve)
             continue
         if length_mm <= join_tol_mm:
-            warnings.append(f"{curve.source.describe()}: zero-length entity on a WELD layer ignored")
+            warn(f"zero-length {curve.kind} on a WELD layer ignored", curve.source.line, curve.layer)
             continue
         drawn.append(_Drawn(index, curve, label))
 
-    for layer in suspicious:
-        warnings.append(
-            f"layer {layer!r} is read as workpiece: a WELD label needs a space after WELD"
-        )
+    _check_edges(edges, edge_curves, file, limits)  # straight workpiece curves, in one go
     for layer, label in labels.items():
         if label is not None and uses_underscores(label):
-            warnings.append(
-                f"layer {layer!r} was read with '_' separators: if an R12 export wrote it, "
-                "its decimals may be lost; check the values or save as R2000 or later"
-            )
+            warn("the label was read with '_' separators: if an R12 export wrote it, its decimals may be lost; "
+                 "check the values or save as R2000 or later", first_line[layer], layer)
 
     faces_mm = np.asarray(drawing.faces, dtype=float).reshape(-1, 3, 3)
     face_layers = tuple(drawing.face_layers)
+    _check_extent(drawing, faces_mm, limits)
     layer_faces: dict[str, int] = defaultdict(int)
     for layer in face_layers:
         layer_faces[layer] += 1
     weld_faces = sum(count for layer, count in layer_faces.items() if is_weld_layer(layer))
     if weld_faces:
-        warnings.append(f"{weld_faces} face(s) on WELD layers are not paths: kept as workpiece")
-    weld_points = sum(1 for layer, _ in drawing.points if is_weld_layer(layer))
+        layer = next(layer for layer in face_layers if is_weld_layer(layer))
+        warn(f"{weld_faces} face(s) on WELD layers are not paths: kept as workpiece", layer=layer)
+    weld_points = [layer for layer, _ in drawing.points if is_weld_layer(layer)]
     if weld_points:
-        warnings.append(f"{weld_points} POINT entities on WELD layers are not paths: ignored")
+        warn(f"{len(weld_points)} POINT entities on WELD layers are not paths: ignored", layer=weld_points[0])
 
     chains = _chains(drawn, join_tol_mm, drawing.file)
     paths = []
@@ -122,18 +133,16 @@ def build_program(
         paths.append(path)
         first = chain[0][0]
         where = f"path {number} (starting with the {first.where()})"
+
+        def path_warning(text, first=first):
+            warn(text, first.curve.source.line, first.curve.layer)
+
+        # a path without a drawn approach or escape is no warning: the planner generates them, as
+        # documented (`inspect` lists such paths; `check` shows the generated moves)
         if not path.welds:
-            warnings.append(f"{where} has no weld segment: it is an arc-off move only")
-            continue
-        missing = [name for name, present in (("approach", path.has_approach), ("escape", path.has_escape))
-                   if not present]
-        if missing:
-            them = "them" if len(missing) == 2 else "one"
-            warnings.append(
-                f"{where} has no {' and no '.join(missing)}: the planner generates {them} along the torch axis"
-            )
+            path_warning(f"{where} has no weld segment: it is an arc-off move only")
     if not drawn:
-        warnings.append(f"{drawing.file}: no WELD layer holds a path: nothing to weld")
+        warn("no WELD layer holds a path: nothing to weld")
 
     names = sorted(set(layer_entities) | set(layer_faces))
     workpiece = Workpiece(
@@ -153,6 +162,44 @@ def build_program(
         skipped=dict(drawing.skipped),
         warnings=tuple(warnings),
     )
+
+
+_STRAIGHT = (Line, Polyline)  # flattened to their own vertices: nothing grows with their size
+
+
+def _too_far(curve: DrawingCurve, extent_mm: float, file: str, limits: ReaderLimits) -> InputError:
+    reach = "is not finite" if not np.isfinite(extent_mm) else f"reaches {extent_mm:.4g} mm from the origin"
+    return InputError(f"the {curve.kind} {reach}, beyond the limit of {limits.max_coordinate_mm:g} mm", file=file,
+                      line=curve.source.line, layer=curve.layer,
+                      hint="check the drawing's units and the entity; " + raise_hint("max_coordinate_mm", limits))
+
+
+def _check_edges(edges: list, curves: list, file: str, limits: ReaderLimits) -> None:
+    """The flattened workpiece curves (m) within the coordinate limit; the first one beyond it is the error."""
+    if not edges:
+        return
+    worst = np.max(np.abs(np.concatenate(edges)), axis=1)
+    bad = np.flatnonzero(~(worst <= mm_to_m(limits.max_coordinate_mm)))
+    if len(bad):
+        k = int(np.searchsorted(np.cumsum([len(e) for e in edges]), bad[0], side="right"))
+        raise _too_far(curves[k], float(worst[bad[0]]) / mm_to_m(1.0), file, limits)
+
+
+def _check_extent(drawing: Drawing, faces_mm: np.ndarray, limits: ReaderLimits) -> None:
+    """Faces and points within +-max_coordinate_mm and finite (curves are checked one by one)."""
+    for what, values, layers in (("3DFACE", faces_mm.reshape(-1, 9), drawing.face_layers),
+                                 ("POINT", np.array([p for _, p in drawing.points]).reshape(-1, 3),
+                                  [layer for layer, _ in drawing.points])):
+        if not len(values):
+            continue
+        worst = np.max(np.abs(values), axis=1)
+        bad = np.flatnonzero(~(worst <= limits.max_coordinate_mm))
+        if len(bad):
+            k = int(bad[0])
+            reach = "is not finite" if not np.isfinite(worst[k]) else f"reaches {worst[k]:.4g} mm from the origin"
+            raise InputError(f"a {what} {reach}, beyond the limit of {limits.max_coordinate_mm:g} mm "
+                             f"({len(bad)} such)", file=drawing.file, layer=layers[k],
+                             hint="check the drawing's units; " + raise_hint("max_coordinate_mm", limits))
 
 
 def _checked(curve: DrawingCurve, file: str, compute):
@@ -176,12 +223,28 @@ def _readonly(array: np.ndarray) -> np.ndarray:
     return array
 
 
-def _nodes(drawn: list[_Drawn], join_tol_mm: float) -> np.ndarray:
+def _nodes(drawn: list[_Drawn], join_tol_mm: float, file: str) -> np.ndarray:
     """Node id of every end point (2 per curve, start then end); ends within tolerance merge."""
     ends = np.empty((2 * len(drawn), 3))
     for k, item in enumerate(drawn):
         ends[2 * k] = item.curve.primitive.start
         ends[2 * k + 1] = item.curve.primitive.end
+    # Any two ends in one cube of edge join_tol / sqrt(3) merge, so more than 4 in one cube is a
+    # branch whatever the rest: refuse it before the pair search, which grows with the square of
+    # the ends crowding one place (4096 copies of a weld stacked by nested INSERTs: 3e7 pairs)
+    cells = np.floor(ends / (join_tol_mm / math.sqrt(3.0))).astype(np.int64)
+    _, inverse, counts = np.unique(cells, axis=0, return_inverse=True, return_counts=True)
+    if len(counts) and counts.max() > 4:
+        crowded = np.flatnonzero(inverse.reshape(-1) == int(np.argmax(counts)))
+        first = drawn[crowded[0] // 2].curve
+        named = "; ".join(drawn[k // 2].where() for k in crowded[:4])
+        point = ends[crowded[0]]
+        raise InputError(
+            f"{len(crowded)} path ends meet at ({point[0]:.3f}, {point[1]:.3f}, {point[2]:.3f}) mm, so the path "
+            f"branches or is drawn several times: {named} ...",
+            file=file, line=first.source.line, layer=first.layer,
+            hint="draw each path once, as one chain: at most two entities may meet at a point (AutoCAD: OVERKILL)",
+        )
     pairs = cKDTree(ends).query_pairs(join_tol_mm, output_type="ndarray")
     graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(len(ends), len(ends)))
     # transitive: a run of ends each within the tolerance of the next is one node
@@ -193,7 +256,7 @@ def _chains(drawn: list[_Drawn], join_tol_mm: float, file: str) -> list[list[tup
     """Chains of (curve, reversed) in travel order, ordered by their earliest entity."""
     if not drawn:
         return []
-    ids = _nodes(drawn, join_tol_mm)
+    ids = _nodes(drawn, join_tol_mm, file)
     at_node: dict[int, list[tuple[_Drawn, bool]]] = defaultdict(list)  # node -> (curve, at_end)
     for k, item in enumerate(drawn):
         item.start_node, item.end_node = int(ids[2 * k]), int(ids[2 * k + 1])

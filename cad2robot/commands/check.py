@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import sys
 
+from cad2robot.commands import print_warnings
 from cad2robot.options import add_cell_arguments, add_drawing_arguments, cell_from_args, reader_options
 from compiler.errors import PlanningError
 from cad2robot.progress import Progress
@@ -27,6 +28,7 @@ def run(args) -> int:
 
     cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
     program = load(args.file, cell=cell, **reader_options(args))
+    print_warnings("check", program.warnings)
     progress = Progress()
     try:
         planned = plan(program, cell, progress=progress)
@@ -37,7 +39,7 @@ def run(args) -> int:
         for line in failure_lines(error):
             print(line)
         if args.report and getattr(error, "report", None) is not None:
-            write_report(args.report, error.report)
+            write_report(args.report, error.report, program.warnings)
         partial = getattr(error, "partial", None)
         if args.trajectory and partial is not None and partial.trajectory is not None:
             write_trajectory(args.trajectory, partial)  # what was planned, unchecked past the failing stage
@@ -50,7 +52,7 @@ def run(args) -> int:
         print("RESTART " + restart.message)
     print(segment_table(planned.report))
     if args.report:
-        write_report(args.report, planned.report)
+        write_report(args.report, planned.report, program.warnings)
     if args.trajectory:
         write_trajectory(args.trajectory, planned)
     return 0

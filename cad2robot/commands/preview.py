@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import sys
 
+from cad2robot.commands import print_warnings
 from cad2robot.options import add_cell_arguments, add_drawing_arguments, cell_from_args, reader_options
 from cad2robot.preview import PreviewError
 from compiler.errors import PlanningError
@@ -33,6 +34,7 @@ def run(args) -> int:
 
     cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
     program = load(args.file, cell=cell, **reader_options(args))
+    print_warnings("preview", program.warnings)
     error = None
     try:
         planned = plan(program, cell)
