@@ -117,36 +117,104 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
 
 @dataclass(frozen=True)
 class CompileResult:
-    """What `compile` did: the plan and every file it wrote."""
+    """What `compile` did: the plan and every file it wrote.
 
-    planned: object  # PlannedProgram
+    `planned` is None when the programs came from the cache (`cached`); `report` is report.json's
+    content as a dict either way.
+    """
+
+    planned: object  # PlannedProgram, or None on a cache hit
     written: tuple[Path, ...]
+    report: dict | None = None
+    cached: bool = False
+
+
+@dataclass(frozen=True)
+class CompiledFiles:
+    """One drawing compiled to bytes: the program files and report.json. What `compile` writes and
+    what a `batch` worker sends back."""
+
+    programs: dict  # file name -> exact bytes
+    report: bytes  # report.json
+    planned: object = None  # the PlannedProgram (None when the bytes came from the cache)
+    cached: bool = False
+
+
+def compile_files(path, cell, target: str | None = None, *, simulate: bool = False, force_target: bool = False,
+                  progress=None, reader_options: dict | None = None) -> CompiledFiles:
+    """Load, plan and emit one drawing for a loaded `Cell`, writing nothing: the one code path of
+    `compile` and of every `batch` job. The programs depend on the drawing's file name, not its folder."""
+    from compiler.report import report_text
+
+    program = load(path, **(reader_options or {}))
+    choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
+    planned = plan(program, cell, progress=progress)
+    files = emit(planned, target, simulate, force_target=force_target)
+    return CompiledFiles(files, report_text(planned.report).encode("utf-8"), planned)
+
+
+def cache_key(path, cell, target: str | None = None, *, simulate: bool = False, force_target: bool = False,
+              reader_options: dict | None = None) -> str:
+    """The content address of `compile_files(path, cell, target, ...)` (see `cad2robot.cache.compile_key`)."""
+    from cad2robot import cache
+    from importers.errors import InputError
+
+    options = dict(reader_options or {})
+    try:
+        drawing = Path(path).read_bytes()
+        workpieces = [(str(w), Path(w).read_bytes()) for w in options.get("workpiece", ())]
+    except OSError as error:
+        raise InputError(f"cannot read: {error.strerror or error}", file=getattr(error, "filename", None) or str(path),
+                         hint="check the path") from None
+    name, emitter = choose_target(cell.robot, target, force_target)
+    return cache.compile_key(drawing_name=Path(path).name, drawing=drawing, workpieces=workpieces, cell=cell,
+                             target=name, emitter=emitter, simulate=simulate, force_target=force_target,
+                             reader_options=options)
 
 
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, simulate: bool = False, force_target: bool = False, report=None, trajectory=None,
-            preview=None, progress=None, reader_options: dict | None = None) -> CompileResult:
+            preview=None, progress=None, reader_options: dict | None = None, cache=None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
     file fails none is left. `cell` is a loaded `Cell`; otherwise `cell_file` or the robot's
-    default cell is read. `report`, `trajectory` and `preview` are extra output paths.
+    default cell is read. `report`, `trajectory` and `preview` are extra output paths. `cache` is a
+    folder of `cad2robot.cache` entries: a hit writes the stored programs (and report) without
+    planning; `trajectory` and `preview` need the plan, so with them the plan is always made
+    (and stored).
     """
-    from compiler.report import report_text, trajectory_text
+    import json
 
-    program = load(path, **(reader_options or {}))
+    from cad2robot.cache import Cache
+
     if cell is None:
         cell = load_cell(robot, cell_file)
-    choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
-    planned = plan(program, cell, progress=progress)
-    files = emit(planned, target, simulate, force_target=force_target)
-    outputs: dict = {Path(out_dir) / name: data for name, data in files.items()}
+    options = dict(reader_options or {})
+    store = key = entry = None
+    if cache is not None:
+        store = Cache(cache)
+        key = cache_key(path, cell, target, simulate=simulate, force_target=force_target, reader_options=options)
+        entry = None if (trajectory or preview) else store.get(key)
+    if entry is not None:
+        result = CompiledFiles(entry.files, entry.report, None, cached=True)
+    else:
+        result = compile_files(path, cell, target, simulate=simulate, force_target=force_target, progress=progress,
+                               reader_options=options)
+        if store is not None:
+            store.put(key, result.programs, result.report)
+    outputs: dict = {Path(out_dir) / name: data for name, data in result.programs.items()}
     if report:
-        outputs[Path(report)] = report_text(planned.report).encode("utf-8")
+        outputs[Path(report)] = result.report
     if trajectory:
-        outputs[Path(trajectory)] = trajectory_text(planned).encode("utf-8")
+        from compiler.report import write_trajectory
+
+        planned = result.planned
+        outputs[Path(trajectory)] = lambda tmp: write_trajectory(tmp, planned)  # streamed, not held as text
     if preview:
         from cad2robot import preview as page
 
+        planned = result.planned
         outputs[Path(preview)] = lambda tmp: page.write_html(planned, tmp)
-    return CompileResult(planned, tuple(write_atomically(outputs)))
+    written = tuple(write_atomically(outputs))
+    return CompileResult(result.planned, written, json.loads(result.report), result.cached)

@@ -14,7 +14,7 @@ from compiler.confdata import configuration_texts
 from compiler.errors import PlanningError
 from compiler.program import Role
 from compiler.records import JointMoveReport, PlanReport, SegmentReport
-from cad2robot.core.files import write_text
+from cad2robot.core.files import write_atomically, write_text
 from cad2robot.core.units import MM, rad_to_deg
 
 CSV_HEADER = ["t_s", "segment", "kind"] + [f"q{i}_deg" for i in range(1, 7)]
@@ -37,14 +37,20 @@ def _plain(value):
     raise TypeError(f"not JSON: {type(value).__name__}")
 
 
-def trajectory_rows(planned) -> list[list[str]]:
-    """Rows of traj.csv: time, `path.segment` of the drawn segment ('' for joint and generated
-    moves), the motion's role, and the six joints in degrees in the controller's convention."""
-    traj = planned.trajectory
+def _trajectory_labels(planned) -> list[tuple[str, str]]:
+    """Per motion: `path.segment` of the drawn segment ('' for joint and generated moves) and its role."""
     labels = []
     for m in planned.motions:
         seg = "" if m.path_index is None or m.segment_index is None else f"{m.path_index + 1}.{m.segment_index + 1}"
         labels.append((seg, m.role.value))
+    return labels
+
+
+def trajectory_rows(planned) -> list[list[str]]:
+    """Rows of traj.csv: time, `path.segment` of the drawn segment ('' for joint and generated
+    moves), the motion's role, and the six joints in degrees in the controller's convention."""
+    traj = planned.trajectory
+    labels = _trajectory_labels(planned)
     q_deg = rad_to_deg(traj.q)
     rows = []
     for k in range(len(traj.t)):
@@ -53,14 +59,33 @@ def trajectory_rows(planned) -> list[list[str]]:
     return rows
 
 
+def trajectory_chunks(planned, rows: int = 8192):
+    """traj.csv as text pieces of at most `rows` rows each, so a long trajectory is never one string."""
+    traj = planned.trajectory
+    labels = [f"{seg},{kind}," for seg, kind in _trajectory_labels(planned)]
+    yield ",".join(CSV_HEADER) + "\n"
+    for start in range(0, len(traj.t), rows):
+        stop = min(start + rows, len(traj.t))
+        q_deg = rad_to_deg(traj.q[start:stop]).tolist()
+        t = traj.t[start:stop].tolist()
+        motion = traj.motion[start:stop].tolist()
+        yield "".join(f"{t[k]:.4f},{labels[int(motion[k])]}" + ",".join([f"{v:.6f}" for v in q_deg[k]]) + "\n"
+                      for k in range(stop - start))
+
+
 def trajectory_text(planned) -> str:
     """traj.csv: header `t_s,segment,kind,q1_deg..q6_deg`, one row per time step."""
-    lines = [",".join(CSV_HEADER)] + [",".join(row) for row in trajectory_rows(planned)]
-    return "\n".join(lines) + "\n"
+    return "".join(trajectory_chunks(planned))
 
 
 def write_trajectory(path, planned) -> None:
-    write_text(path, trajectory_text(planned))
+    """traj.csv written piece by piece into the temporary file, then renamed into place."""
+
+    def stream(tmp) -> None:
+        with open(tmp, "w", encoding="utf-8", newline="\n") as handle:
+            handle.writelines(trajectory_chunks(planned))
+
+    write_atomically({path: stream})
 
 
 def segment_table(report: PlanReport) -> str:

@@ -21,6 +21,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("--report", metavar="R.json", help="also write the plan report (as `check --report`)")
     parser.add_argument("--trajectory", metavar="T.csv", help="also write the sampled joint trajectory")
     parser.add_argument("--preview", metavar="OUT.html", help="also write the browser preview page")
+    parser.add_argument("--cache", metavar="DIR", help="content-addressed cache: an unchanged drawing, cell, robot and "
+                        "target give the stored program without planning (--trajectory and --preview always plan)")
 
 
 def run(args) -> int:
@@ -31,12 +33,13 @@ def run(args) -> int:
         result = compile(args.file, robot=args.robot, target=args.target, out_dir=args.output_dir,
                          cell=cell_from_args(args), simulate=args.simulate, force_target=args.force_target,
                          report=args.report, trajectory=args.trajectory, preview=args.preview, progress=progress,
-                         reader_options=reader_options(args))
+                         reader_options=reader_options(args), cache=args.cache)
     finally:
         progress.close()
-    report = result.planned.report
-    if report.cycle_time_s is not None:
-        print(f"cycle {report.cycle_time_s:.2f} s, weld {report.weld_time_s:.2f} s, air {report.air_time_s:.2f} s")
+    report = result.report
+    if report.get("cycle_time_s") is not None:
+        print(f"cycle {report['cycle_time_s']:.2f} s, weld {report['weld_time_s']:.2f} s, air {report['air_time_s']:.2f} s"
+              + (" (from the cache)" if result.cached else ""))
     for path in result.written:
         print(f"wrote {path}")
     if args.simulate:
