@@ -1,4 +1,4 @@
-"""Command line: `cad2robot inspect | robots | check | compile | targets | preview`.
+"""Command line: `cad2robot inspect | robots | check | compile | batch | targets | preview`.
 
 Each command lives in `cad2robot/commands/<name>.py` with `add_arguments(parser)` and `run(args)`.
 Every user error is a `Cad2RobotError`, caught here once and printed as one line.
@@ -19,6 +19,7 @@ COMMANDS = {
     "robots": ("cad2robot.commands.robots", "list the robot models"),
     "check": ("cad2robot.commands.check", "plan a CAD file and check every millimetre of it"),
     "compile": ("cad2robot.commands.compile", "plan a CAD file and write the robot program"),
+    "batch": ("cad2robot.commands.batch", "compile many CAD files in parallel (processes or a Dask cluster)"),
     "targets": ("cad2robot.commands.targets", "list the installed program targets"),
     "preview": ("cad2robot.commands.preview", "show the part, the seams and the robot in a browser"),
 }

@@ -20,6 +20,11 @@ def add_drawing_arguments(parser: argparse.ArgumentParser) -> None:
     """FILE and the reader options, the same on every command that reads a drawing."""
     parser.add_argument("file", metavar="FILE",
                         help="CAD file with WELD layers (.dxf, or a .glb/.gltf/.obj/.stl/.ply/.off mesh)")
+    add_reader_arguments(parser)
+
+
+def add_reader_arguments(parser: argparse.ArgumentParser) -> None:
+    """The reader options alone (`batch` takes many drawings instead of FILE)."""
     parser.add_argument("--chord-tol-mm", type=float, default=0.01, help="flattening tolerance (default 0.01 mm)")
     parser.add_argument("--join-tol-mm", type=float, default=0.01, help="end points this close chain (default 0.01 mm)")
     parser.add_argument("--workpiece", metavar="MESH", action="append", default=[],

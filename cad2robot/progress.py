@@ -12,7 +12,8 @@ import time
 class Progress:
     """Redraws at most every 0.1 s; `close()` clears the line."""
 
-    def __init__(self, stream=None, width: int = 30, enabled: bool | None = None):
+    def __init__(self, stream=None, width: int = 30, enabled: bool | None = None, title: str = "planning"):
+        self.title = title
         self.stream = stream if stream is not None else sys.stderr
         self.width = width
         self.enabled = bool(getattr(self.stream, "isatty", lambda: False)()) if enabled is None else enabled
@@ -28,7 +29,7 @@ class Progress:
         self._last = now
         filled = int(self.width * done / max(total, 1))
         bar = "#" * filled + "-" * (self.width - filled)
-        self.stream.write(f"\rplanning [{bar}] {done}/{total} {label:<16.16}")
+        self.stream.write(f"\r{self.title} [{bar}] {done}/{total} {label:<16.16}")
         self.stream.flush()
         self._drawn = True
 
