@@ -1,11 +1,13 @@
 """Benchmark of the DXF reader: a generated ~50 MB drawing, MB/s and ratio to the bare line split.
 
 Run: `python benchmarks/bench_dxf.py [--mb 50] [--repeat 3] [--keep PATH | --file DXF]`; prints medians.
+The whole load (read_dxf, then every primitive built and flattened) is timed in child processes.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import math
 import random
 import statistics
@@ -66,6 +68,52 @@ def _median_time(function, repeat: int) -> tuple[float, float]:
     return statistics.median(wall), statistics.median(cpu)
 
 
+def generate_file(path: Path, megabytes: float) -> int:
+    """Write the benchmark drawing in a child process (the generator's garbage would otherwise
+    fragment this process's heap and slow the timed runs); returns its entity count."""
+    child = subprocess.run([sys.executable, __file__, "--generate-only", str(path), str(megabytes)],
+                           check=True, capture_output=True, text=True)
+    return int(child.stdout.strip())
+
+
+def build_every_primitive(drawing) -> None:
+    for curve in drawing.curves:
+        curve.points_mm  # noqa: B018 - builds primitive and flattening
+
+
+def measure(path: Path, repeat: int) -> dict:
+    """Medians (wall and CPU s) of the bare splits, read_dxf, and the whole load (read_dxf, then every
+    primitive built and flattened), each load in a fresh child process (the primitives are cached
+    on the curves, so a second build in one process would measure nothing)."""
+    def bare():
+        return len(path.read_bytes().decode("cp1252").split("\n"))
+
+    def bare_bytes():
+        return len(path.read_bytes().split(b"\n"))
+
+    t_bare, c_bare = _median_time(bare, repeat)
+    t_bytes, c_bytes = _median_time(bare_bytes, repeat)
+    t_read, c_read, drawing = _median_read(path, repeat)
+    curves = len(drawing.curves)
+    drawing = None
+    loads = [json.loads(subprocess.run([sys.executable, __file__, "--load-only", str(path)], check=True,
+                                       capture_output=True, text=True).stdout) for _ in range(repeat)]
+    return {"size_mb": path.stat().st_size / 1e6, "curves": curves, "bare_s": t_bare, "bare_cpu_s": c_bare,
+            "bytes_s": t_bytes, "bytes_cpu_s": c_bytes, "read_s": t_read, "read_cpu_s": c_read,
+            "load_s": statistics.median(r["load_s"] for r in loads),
+            "load_cpu_s": statistics.median(r["load_cpu_s"] for r in loads),
+            "build_s": statistics.median(r["build_s"] for r in loads)}
+
+
+def _load_once(path: Path) -> dict:
+    start, start_cpu = time.perf_counter(), time.process_time()
+    drawing = read_dxf(path)
+    read = time.perf_counter() - start
+    build_every_primitive(drawing)
+    return {"load_s": time.perf_counter() - start, "load_cpu_s": time.process_time() - start_cpu,
+            "build_s": time.perf_counter() - start - read}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--mb", type=float, default=50.0, help="size of the generated DXF in MB (default 50)")
@@ -80,42 +128,29 @@ def main(argv=None) -> int:
             path, entities = args.file, "?"
         else:
             path = args.keep or Path(tmp) / "bench.dxf"
-            # generate in a child process: the generator's garbage would otherwise fragment
-            # this process's heap and slow the timed runs
-            child = subprocess.run([sys.executable, __file__, "--generate-only", str(path), str(args.mb)],
-                                   check=True, capture_output=True, text=True)
-            entities = int(child.stdout.strip())
-        size_mb = path.stat().st_size / 1e6
+            entities = generate_file(path, args.mb)
+        m = measure(path, args.repeat)
 
-        def bare():
-            return len(path.read_bytes().decode("cp1252").split("\n"))
-
-        def bare_bytes():
-            return len(path.read_bytes().split(b"\n"))
-
-
-        t_bare, c_bare = _median_time(bare, args.repeat)
-        t_bytes, c_bytes = _median_time(bare_bytes, args.repeat)
-        t_read, c_read, drawing = _median_read(path, args.repeat)
-        start = time.perf_counter()
-        for curve in drawing.curves:
-            curve.points_mm  # noqa: B018 - builds primitive and flattening
-        t_build = time.perf_counter() - start
-
-    print(f"file: {size_mb:.1f} MB, {entities} entities ({len(drawing.curves)} curves); medians of {args.repeat}")
+    size_mb = m["size_mb"]
+    print(f"file: {size_mb:.1f} MB, {entities} entities ({m['curves']} curves); medians of {args.repeat}")
     print(f"{'':34s} {'wall s':>8s} {'MB/s':>7s} {'CPU s':>8s} {'MB/s':>7s}")
-    for name, wall, cpu in (("bare read + decode + split('\\n')", t_bare, c_bare),
-                            ("bare read + bytes split", t_bytes, c_bytes),
-                            ("read_dxf", t_read, c_read)):
+    for name, wall, cpu in (("bare read + decode + split('\\n')", m["bare_s"], m["bare_cpu_s"]),
+                            ("bare read + bytes split", m["bytes_s"], m["bytes_cpu_s"]),
+                            ("read_dxf", m["read_s"], m["read_cpu_s"]),
+                            ("read_dxf + every primitive built", m["load_s"], m["load_cpu_s"])):
         print(f"{name:34s} {wall:8.3f} {size_mb / wall:7.1f} {cpu:8.3f} {size_mb / cpu:7.1f}")
-    print(f"ratio read_dxf / bare text split: wall {t_read / t_bare:.2f}, CPU {c_read / c_bare:.2f} (goal <= 3)")
-    print(f"afterwards, building every primitive and flattening: {t_build:.2f} s "
-          f"({len(drawing.curves) / t_build / 1e3:.0f} k curves/s)")
-    return 0 if math.isfinite(t_read) else 1
+    print(f"ratio read_dxf / bare text split: wall {m['read_s'] / m['bare_s']:.2f}, CPU "
+          f"{m['read_cpu_s'] / m['bare_cpu_s']:.2f} (goal <= 3)")
+    print(f"whole load / read_dxf: {m['load_s'] / m['read_s']:.2f} (goal <= 2); building every primitive and "
+          f"flattening {m['build_s']:.2f} s ({m['curves'] / m['build_s'] / 1e3:.0f} k curves/s)")
+    return 0 if math.isfinite(m["read_s"]) else 1
 
 
 if __name__ == "__main__":
     if len(sys.argv) == 4 and sys.argv[1] == "--generate-only":
         print(generate(Path(sys.argv[2]), float(sys.argv[3])))
+        raise SystemExit(0)
+    if len(sys.argv) == 3 and sys.argv[1] == "--load-only":
+        print(json.dumps(_load_once(Path(sys.argv[2]))))
         raise SystemExit(0)
     raise SystemExit(main())

@@ -46,6 +46,20 @@ def dls_ik(model, data, frame, target, q_start, lo, hi, damping=5e-2, tol=1e-10,
     return q, False
 
 
+def random_poses(robot, n: int, seed: int = 2024):
+    """(joints, flange poses) of n uniform in-limit joint vectors: reachable by construction."""
+    rng = np.random.default_rng(seed)
+    lo, hi = robot.joint_limits.T
+    q_true = rng.uniform(lo, hi, size=(n, 6))
+    return q_true, robot.fk(q_true)
+
+
+def closed_form(robot, poses, runs: int):
+    """(median wall s, median CPU s, solutions) of the batched closed-form IK, all 8 branches, one core."""
+    robot.ik(poses[:1000])  # warm-up
+    return timed(lambda: robot.ik(poses), runs)
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robot", default="irb1400")
@@ -55,15 +69,12 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
 
     robot = get_robot(args.robot)
-    rng = np.random.default_rng(2024)
     lo, hi = robot.joint_limits.T
-    q_true = rng.uniform(lo, hi, size=(args.n, 6))
-    poses = robot.fk(q_true)  # reachable by construction
+    q_true, poses = random_poses(robot, args.n)
     print(f"robot {robot.name}, {args.n} random reachable poses (FK of uniform in-limit joints), "
           f"numpy {np.__version__}")
 
-    robot.ik(poses[:1000])  # warm-up
-    wall, cpu, Q = timed(lambda: robot.ik(poses), args.runs)
+    wall, cpu, Q = closed_form(robot, poses, args.runs)
     found = ~np.isnan(Q[..., 0])
     rate = args.n / cpu
     print(f"closed form, all 8 branches + limits: median {cpu * 1e3:.1f} ms CPU ({wall * 1e3:.1f} ms wall) "

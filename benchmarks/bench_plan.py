@@ -45,6 +45,35 @@ def generated_part(seams: int, seed: int = 1) -> WeldProgram:
     return WeldProgram("generated.dxf", "mm", tuple(paths), Workpiece(faces_m=plate, face_layers=("PLATE", "PLATE")))
 
 
+def plan_time(seams: int, repeat: int, collision: bool = True) -> tuple[float, float]:
+    """(median wall s, median CPU s) of planning the generated part of `seams` seams in the default IRB 1400 cell."""
+    cell = load_cell(robot_name="irb1400", overrides={"collision.enabled": collision})
+    program = generated_part(seams)
+    wall, cpu = [], []
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), time.process_time()
+        plan(program, cell)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu)
+
+
+def generated_drawing(seams: int, seed: int = 1):
+    """The generated part as a DXF (`tests/support/dxfwriter.py`): the same seams, approaches, escapes and
+    plate as `generated_part`, in mm, for benchmarks of the whole compile (reading included)."""
+    from support.dxfwriter import DxfWriter
+
+    program = generated_part(seams, seed)
+    dxf = DxfWriter("mm")
+    dxf.layer("PLATE", 5)
+    dxf.face("PLATE", [(0.0, 0.0, 0.0), (320.0, 0.0, 0.0), (320.0, 320.0, 0.0), (0.0, 320.0, 0.0)])
+    for path in program.paths:
+        for segment in path.segments:
+            a, b = segment.curve.start * 1e3, segment.curve.end * 1e3
+            dxf.line(segment.label.text, tuple(float(v) for v in a), tuple(float(v) for v in b))
+    return dxf
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--seams", default="250,500,1000")

@@ -54,6 +54,17 @@ def quaternion(rotation: np.ndarray) -> np.ndarray:
     return quaternion_wxyz(rotation)
 
 
+
+def _value_key(joint: bool, target: Target):
+    """A hashable key equal for two targets exactly when np.array_equal holds for their poses and
+    joints; None for a target with a NaN (equal to no other)."""
+    pose = np.asarray(target.pose, dtype=float)
+    q = np.asarray(target.q, dtype=float)
+    if np.isnan(pose).any() or np.isnan(q).any():
+        return None
+    return joint, pose.shape, (pose + 0.0).tobytes(), q.shape, (q + 0.0).tobytes()  # + 0.0: -0.0 -> 0.0
+
+
 class Emitter:
     """Base of every target. `Emitter.emit(planned, simulate=...)` returns {file name: bytes}.
 
@@ -203,8 +214,15 @@ class Emitter:
         return self.names.take("jHome" if joint else f"p{index}", prefix="p")
 
     def name_points(self) -> None:
-        """One named point per distinct target, in order of first use (the via before its target)."""
-        seen: list[tuple[Point, np.ndarray, np.ndarray]] = []
+        """One named point per distinct target, in order of first use (the via before its target).
+
+        Targets are equal when their poses and joints are equal value for value (as np.array_equal:
+        -0.0 equals 0.0, NaN equals nothing); a dict on those values keeps this linear in the targets.
+        """
+        seen: dict[tuple, Point] = {}
+        counts = {True: 0, False: 0}
+        for p in self.points:
+            counts[p.joint] += 1
         for motion in self.motions:
             targets = []
             if motion.via is not None:
@@ -212,17 +230,15 @@ class Emitter:
             targets.append(motion.target)
             for target in targets:
                 joint = self.is_joint_target(motion, target)
-                point = None
-                for candidate, pose, q in seen:
-                    if candidate.joint == joint and np.array_equal(pose, target.pose) and np.array_equal(q, target.q):
-                        point = candidate
-                        break
+                key = _value_key(joint, target)
+                point = seen.get(key) if key is not None else None
                 if point is None:
-                    index = 1 + sum(1 for p in self.points if p.joint == joint)
-                    name = self.point_name(index, motion, target, joint)
+                    counts[joint] += 1
+                    name = self.point_name(counts[joint], motion, target, joint)
                     point = Point(name, target, joint)
                     self.points.append(point)
-                    seen.append((point, np.asarray(target.pose), np.asarray(target.q)))
+                    if key is not None:
+                        seen[key] = point
                 self._point_of[id(target)] = point
 
     def is_joint_target(self, motion: Motion, target: Target) -> bool:
