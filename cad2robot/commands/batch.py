@@ -44,7 +44,8 @@ def add_arguments(parser) -> None:
     parser.add_argument("-o", "--output-dir", metavar="DIR", required=True,
                         help="directory for every input's programs and batch.json")
     parser.add_argument("--jobs", type=int, default=None, metavar="N",
-                        help="parallel processes on this machine (default: one per core; 1 = in this process)")
+                        help="parallel processes on this machine (default: one per core; 1 = in this process); "
+                             "with --dask-scheduler the cluster's workers decide")
     parser.add_argument("--dask-scheduler", metavar="ADDRESS",
                         help="run the jobs on this Dask distributed scheduler (e.g. tcp://host:8786) instead")
     parser.add_argument("--cache", metavar="DIR", help="content-addressed cache, shared with `compile --cache`")
@@ -161,10 +162,13 @@ def _run_local(jobs: list[Job], workers: int):
         return
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    with ProcessPoolExecutor(max_workers=min(workers, len(jobs))) as pool:
+    pool = ProcessPoolExecutor(max_workers=min(workers, len(jobs)))
+    try:
         futures = {pool.submit(run_job, job): job for job in jobs}
         for future in as_completed(futures):
             yield _result_of(future, futures[future])
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)  # Ctrl-C: the queued jobs are dropped, not run
 
 
 def _run_dask(jobs: list[Job], address: str):
