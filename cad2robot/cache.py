@@ -23,6 +23,8 @@ from cad2robot.core.files import OutputError
 
 # bump when the layout of an entry changes
 ENTRY_FORMAT = 1
+# environment variables that change program bytes (the INFORM job date): part of the key, and sent to Dask workers
+OUTPUT_ENVIRONMENT = ("SOURCE_DATE_EPOCH",)
 # the packages of this distribution: their source is part of every key, so a changed compiler misses
 PACKAGES = ("cad2robot", "importers", "compiler", "postprocessors")
 
@@ -156,6 +158,7 @@ def compile_key(*, drawing_name: str, drawing: bytes, workpieces, cell, target: 
         "simulate": bool(simulate),
         "force_target": bool(force_target),
         "reader_options": {k: v for k, v in reader_options.items() if k != "workpiece"},
+        "environment": {name: os.environ.get(name) for name in OUTPUT_ENVIRONMENT},
     })
     return h.hexdigest()
 

@@ -245,3 +245,19 @@ def test_dask_cluster_writes_the_same_bytes_as_the_local_run(catalogue, tmp_path
         mine = local_rows[row["input"]]
         assert (row["status"], row["exit_code"], row["cycle_time_s"], row["error"], row["failures"]) == \
                (mine["status"], mine["exit_code"], mine["cycle_time_s"], mine["error"], mine["failures"])
+
+
+def test_the_pinned_job_date_is_part_of_the_key(catalogue, tmp_path, monkeypatch, capsys):
+    # INFORM writes ///DATE from SOURCE_DATE_EPOCH: another pinned date must not be served from the cache
+    drawing = catalogue["inputs"][0]
+    counter = PlanCounter(monkeypatch)
+    args = ["compile", drawing, "--robot", "hp6", "--cache", tmp_path / "cache"]
+    assert run(args + ["-o", tmp_path / "one"], capsys) == 0
+    monkeypatch.setenv("SOURCE_DATE_EPOCH", "1800000000")  # 2027-01-15
+    assert run(args + ["-o", tmp_path / "two"], capsys) == 0
+    assert counter.calls == 2
+    one, two = programs(tmp_path / "one"), programs(tmp_path / "two")
+    assert list(one) == list(two)
+    (name,) = one
+    changed = [(a, b) for a, b in zip(one[name].splitlines(), two[name].splitlines()) if a != b]
+    assert [a.split(b" ")[0] for a, _ in changed] == [b"///DATE"] and b"2027/01/15" in changed[0][1]

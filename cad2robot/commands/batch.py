@@ -11,6 +11,7 @@ planning when their file names match, and otherwise the later input fails with n
 
 from __future__ import annotations
 
+import contextlib
 import copyreg
 import io
 import json
@@ -67,6 +68,7 @@ class Job:
     force_target: bool
     chord_tol_mm: float
     join_tol_mm: float
+    environment: tuple = ()  # (name, value or None) of OUTPUT_ENVIRONMENT, as this process has them
 
 
 @dataclass(frozen=True)
@@ -95,6 +97,26 @@ def cell_bytes(cell) -> bytes:
     pickler.dispatch_table[MappingProxyType] = lambda proxy: (_mapping_proxy, (dict(proxy),))
     pickler.dump(cell)
     return buffer.getvalue()
+
+
+@contextlib.contextmanager
+def _environment(values: dict):
+    """The client's values of the variables that change program bytes, for the time of one job (a Dask
+    worker's own environment may differ; the local pool has them already)."""
+    before = {name: os.environ.get(name) for name in values}
+    try:
+        for name, value in values.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
+        yield
+    finally:
+        for name, value in before.items():
+            if value is None:
+                os.environ.pop(name, None)
+            else:
+                os.environ[name] = value
 
 
 def run_job(job: Job) -> JobResult:
@@ -126,9 +148,10 @@ def run_job(job: Job) -> JobResult:
 
         try:
             cell = pickle.loads(job.cell)
-            out = compile_files(path, cell, job.target, simulate=job.simulate, force_target=job.force_target,
-                                reader_options={"chord_tol_mm": job.chord_tol_mm, "join_tol_mm": job.join_tol_mm,
-                                                "workpiece": tuple(workpieces)})
+            with _environment(dict(job.environment)):
+                out = compile_files(path, cell, job.target, simulate=job.simulate, force_target=job.force_target,
+                                    reader_options={"chord_tol_mm": job.chord_tol_mm, "join_tol_mm": job.join_tol_mm,
+                                                    "workpiece": tuple(workpieces)})
         except Cad2RobotError as error:
             failures = tuple({k: (as_given(v) if isinstance(v, str) else v) for k, v in f.to_dict().items()}
                              for f in getattr(error, "failures", ()))
@@ -210,8 +233,11 @@ def _read_job(index: int, given: str, args, cell: bytes, options: dict) -> Job |
         return JobResult(index, "failed", InputError.exit_code,
                          error=str(InputError("no such file", file=given, hint="check the path")))
     workpieces = tuple((w, Path(w).read_bytes()) for w in options["workpiece"])
+    from cad2robot.cache import OUTPUT_ENVIRONMENT
+
     return Job(index, given, drawing, workpieces, cell, args.target, args.simulate, args.force_target,
-               options["chord_tol_mm"], options["join_tol_mm"])
+               options["chord_tol_mm"], options["join_tol_mm"],
+               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT))
 
 
 def _check_names(inputs: list[str]) -> None:
