@@ -67,11 +67,24 @@ def generated_drawing(seams: int, seed: int = 1):
     dxf = DxfWriter("mm")
     dxf.layer("PLATE", 5)
     dxf.face("PLATE", [(0.0, 0.0, 0.0), (320.0, 0.0, 0.0), (320.0, 320.0, 0.0), (0.0, 320.0, 0.0)])
+    taken: set = set()  # 0.1 mm cells of the vertical approach and escape lines drawn so far
     for path in program.paths:
-        for segment in path.segments:
-            a, b = segment.curve.start * 1e3, segment.curve.end * 1e3
-            dxf.line(segment.label.text, tuple(float(v) for v in a), tuple(float(v) for v in b))
+        ends = [segment.curve.start * 1e3 for segment in path.segments] + [path.segments[-1].curve.end * 1e3]
+        shift = np.zeros(3)
+        # among 10,000 random seams two may start or end at one spot, and the reader refuses two
+        # coinciding lines: such a seam is moved 0.3 mm at a time until its ends are free
+        while any(cell in taken for e in (ends[1], ends[2]) for cell in _cells(e + shift)):
+            shift += [0.3, 0.3, 0.0]
+        taken.update(_cells(ends[1] + shift)[:1] + _cells(ends[2] + shift)[:1])
+        for segment, a, b in zip(path.segments, ends[:-1], ends[1:]):
+            dxf.line(segment.label.text, tuple(float(v) for v in a + shift), tuple(float(v) for v in b + shift))
     return dxf
+
+
+def _cells(point_mm) -> list:
+    """The 0.1 mm grid cell of a point (x, y) and its eight neighbours, the point's own first."""
+    x, y = int(round(point_mm[0] * 10)), int(round(point_mm[1] * 10))
+    return [(x, y)] + [(x + i, y + j) for i in (-1, 0, 1) for j in (-1, 0, 1) if i or j]
 
 
 def main() -> None:

@@ -54,6 +54,7 @@ def _worst(cell, scene, q: np.ndarray):
 COARSE_RAD = math.radians(2.0)  # first look along a joint move; stretches that might collide are halved
 TRAVEL_SLACK_M = 0.05  # what the other joints may change of a point's distance to a joint axis in one step
 MAX_SPLITS = 8  # halvings of a coarse step (2 deg / 256) before a stretch counts as colliding
+CHUNK_STRETCHES = 2048  # coarse stretches of the moves checked together (bounds the memory of one round)
 
 
 def _measure(cell, scene, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -94,7 +95,21 @@ def _lines_collide(cell, scene, moves) -> np.ndarray:
     threshold (clearance changes no faster than the points move), otherwise it is halved until it is
     proven clear or a sample is found too close (fail closed after MAX_SPLITS halvings). All moves
     are worked on together: one clearance query per round, and each joint vector is measured once
-    (a halved stretch keeps its ends' values: only the middles are new)."""
+    (a halved stretch keeps its ends' values: only the middles are new). A stretch's fate depends on
+    its own two ends only, so the moves are taken in groups of about CHUNK_STRETCHES stretches: the
+    memory of a round stays bounded however many moves a program has, and the answers are the same."""
+    collides = np.zeros(len(moves), dtype=bool)
+    first, count = 0, 0
+    for k, (q_a, q_b) in enumerate(moves):
+        count += max(1, int(math.ceil(float(np.abs(q_b - q_a).max()) / COARSE_RAD)))
+        if count >= CHUNK_STRETCHES or k + 1 == len(moves):
+            collides[first:k + 1] = _group_collides(cell, scene, moves[first:k + 1])
+            first, count = k + 1, 0
+    return collides
+
+
+def _group_collides(cell, scene, moves) -> np.ndarray:
+    """`_lines_collide` for one group of moves, all worked on together."""
     points, owner, first = [], [], []
     for k, (q_a, q_b) in enumerate(moves):
         steps = max(1, int(math.ceil(float(np.abs(q_b - q_a).max()) / COARSE_RAD)))
