@@ -1,8 +1,10 @@
 """Every benchmark in one run: `python -m benchmarks [--quick] [--repeat N]`; the last line is one JSON object.
 
 The figures are medians of `--repeat` runs (the 10,000-seam compile: `--large-repeat`, default 1, as one run
-takes minutes). Compiles and whole DXF loads run in child processes, so each peak RSS is that child's own.
-Keys: dxf_mb_per_s, dxf_ratio_to_line_split, dxf_read_s, dxf_load_s (read_dxf, then every primitive built),
+takes minutes). Compiles and whole DXF loads run in child processes; a compile's peak RSS is the child's own
+(VmHWM, which starts afresh at exec).
+Keys (null for a measure left out with --skip): dxf_mb_per_s, dxf_ratio_to_line_split, dxf_read_s,
+dxf_load_s (read_dxf, then every primitive built),
 ik_poses_per_s (all 8 branches, one core, per CPU second), plan_seams_per_s (1,000 seams, collision on),
 compile_s and peak_rss_mb ({"10", "100", "1000", "10000"}: the generated part, DXF -> RAPID, collision on;
 null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time), machine.
@@ -54,8 +56,9 @@ def log(text: str) -> None:
 
 
 def child(argv: list[str], env_cwd: Path = REPO) -> tuple[float, float, str]:
-    """Run `python argv...` to its end: (wall s, its own peak RSS in MB, stdout). os.wait4 gives that
-    child's rusage alone (RUSAGE_CHILDREN would be the largest child so far)."""
+    """Run `python argv...` to its end: (wall s, peak RSS in MB as its rusage says, stdout). That
+    figure starts at this process's RSS when it forks (Linux keeps ru_maxrss across fork and exec),
+    so a child that knows better says its own peak (`own_peak_rss_mb`)."""
     start = time.perf_counter()
     proc = subprocess.Popen([sys.executable, *argv], stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=env_cwd,
                             text=True)
@@ -111,8 +114,9 @@ def bench_compile(config: Config, tmp: Path) -> dict:
         bench_plan.generated_drawing(seams).write(drawing)
         runs = []
         for _ in range(config.large_repeat if seams >= 10000 else config.repeat):
-            _, peak, out = child(["-m", "benchmarks", "--compile-child", str(drawing), str(tmp / f"out_{seams}")])
-            runs.append((json.loads(out.splitlines()[-1])["compile_s"], peak))
+            _, _, out = child(["-m", "benchmarks", "--compile-child", str(drawing), str(tmp / f"out_{seams}")])
+            said = json.loads(out.splitlines()[-1])
+            runs.append((said["compile_s"], said["peak_rss_mb"]))
         seconds[str(seams)] = statistics.median(r[0] for r in runs)
         rss[str(seams)] = statistics.median(r[1] for r in runs)
         log(f"compile: {seams} seams -> RAPID, collision on: {seconds[str(seams)]:.2f} s, peak RSS "
@@ -126,7 +130,21 @@ def compile_child(drawing: str, out_dir: str) -> None:
 
     start = time.perf_counter()
     compile(drawing, robot="irb1400", target="rapid", out_dir=out_dir)
-    print(json.dumps({"compile_s": time.perf_counter() - start}))
+    print(json.dumps({"compile_s": time.perf_counter() - start, "peak_rss_mb": own_peak_rss_mb()}))
+
+
+def own_peak_rss_mb() -> float:
+    """This process's peak resident memory since its exec (VmHWM of /proc/self/status: the memory
+    map is new at exec, while ru_maxrss keeps the forking parent's)."""
+    try:
+        for line in Path("/proc/self/status").read_text().splitlines():
+            if line.startswith("VmHWM:"):
+                return int(line.split()[1]) / 1024.0  # kB
+    except OSError:
+        pass
+    import resource
+
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0  # an upper bound where /proc is absent
 
 
 def bench_batch(config: Config, tmp: Path) -> dict:
@@ -156,15 +174,30 @@ def machine() -> dict:
             "platform": platform.platform(), "processor": platform.processor() or platform.machine()}
 
 
-def run(config: Config) -> dict:
-    result = {"machine": machine(), "config": asdict(config)}
+# measure -> the keys it gives (null when skipped)
+MEASURES = {
+    "dxf": ("dxf_mb_per_s", "dxf_ratio_to_line_split", "dxf_read_s", "dxf_load_s"),
+    "ik": ("ik_poses_per_s",),
+    "plan": ("plan_seams_per_s",),
+    "compile": ("compile_s", "peak_rss_mb"),
+    "batch": ("batch_speedup_2_jobs",),
+}
+
+
+def run(config: Config, skip=()) -> dict:
+    result = {"machine": machine(), "config": asdict(config), "skipped": sorted(skip)}
     with tempfile.TemporaryDirectory(prefix="cad2robot-bench-") as tmp:
         tmp = Path(tmp)
-        result.update(bench_dxf(config, tmp))
-        result.update(bench_ik(config))
-        result.update(bench_plan(config))
-        result.update(bench_compile(config, tmp))
-        result.update(bench_batch(config, tmp))
+        measures = {"dxf": lambda: bench_dxf(config, tmp), "ik": lambda: bench_ik(config),
+                    "plan": lambda: bench_plan(config), "compile": lambda: bench_compile(config, tmp),
+                    "batch": lambda: bench_batch(config, tmp)}
+        for name, measure in measures.items():
+            if name in skip:
+                result.update(dict.fromkeys(MEASURES[name]))
+                if name == "compile":
+                    result.update({key: dict.fromkeys(COMPILE_SIZES) for key in MEASURES[name]})
+            else:
+                result.update(measure())
     return result
 
 
@@ -174,7 +207,11 @@ def main(argv=None) -> int:
     parser.add_argument("--repeat", type=int, help="runs per figure (default 3, --quick 1)")
     parser.add_argument("--large-repeat", type=int, help="runs of the 10,000-seam compile (default 1)")
     parser.add_argument("--compile-seams", help="comma-separated sizes of the compile benchmark (of 10,100,1000,10000)")
+    parser.add_argument("--skip", default="", help=f"comma-separated measures to leave out (of {','.join(MEASURES)})")
     args = parser.parse_args(argv)
+    skip = {name for name in args.skip.split(",") if name}
+    if skip - set(MEASURES):
+        parser.error(f"--skip: choose among {','.join(MEASURES)}")
     config = QUICK if args.quick else FULL
     if args.repeat:
         config = replace(config, repeat=args.repeat)
@@ -185,7 +222,7 @@ def main(argv=None) -> int:
         if any(str(s) not in COMPILE_SIZES for s in sizes):
             parser.error(f"--compile-seams: choose among {','.join(COMPILE_SIZES)}")
         config = replace(config, compile_seams=sizes)
-    result = run(config)
+    result = run(config, skip)
     print(json.dumps(result, sort_keys=True))
     return 0
 

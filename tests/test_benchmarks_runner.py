@@ -50,3 +50,13 @@ def test_compile_sizes_are_checked(capsys):
     with pytest.raises(SystemExit):
         runner.main(["--compile-seams", "10,50"])
     assert "choose among 10,100,1000,10000" in capsys.readouterr().err
+
+
+def test_skipped_measures_keep_their_keys_as_null(capsys):
+    import benchmarks.__main__ as runner
+
+    assert runner.main(["--quick", "--skip", "dxf,ik,plan,compile,batch"]) == 0
+    result = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert all(result[key] is None for key in KEYS if key not in ("compile_s", "peak_rss_mb"))
+    assert result["compile_s"] == result["peak_rss_mb"] == dict.fromkeys(("10", "100", "1000", "10000"))
+    assert result["skipped"] == ["batch", "compile", "dxf", "ik", "plan"]
