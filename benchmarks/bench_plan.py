@@ -45,6 +45,48 @@ def generated_part(seams: int, seed: int = 1) -> WeldProgram:
     return WeldProgram("generated.dxf", "mm", tuple(paths), Workpiece(faces_m=plate, face_layers=("PLATE", "PLATE")))
 
 
+def plan_time(seams: int, repeat: int, collision: bool = True) -> tuple[float, float]:
+    """(median wall s, median CPU s) of planning the generated part of `seams` seams in the default IRB 1400 cell."""
+    cell = load_cell(robot_name="irb1400", overrides={"collision.enabled": collision})
+    program = generated_part(seams)
+    wall, cpu = [], []
+    for _ in range(repeat):
+        t0, c0 = time.perf_counter(), time.process_time()
+        plan(program, cell)
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu)
+
+
+def generated_drawing(seams: int, seed: int = 1):
+    """The generated part as a DXF (`tests/support/dxfwriter.py`): the same seams, approaches, escapes and
+    plate as `generated_part`, in mm, for benchmarks of the whole compile (reading included)."""
+    from support.dxfwriter import DxfWriter
+
+    program = generated_part(seams, seed)
+    dxf = DxfWriter("mm")
+    dxf.layer("PLATE", 5)
+    dxf.face("PLATE", [(0.0, 0.0, 0.0), (320.0, 0.0, 0.0), (320.0, 320.0, 0.0), (0.0, 320.0, 0.0)])
+    taken: set = set()  # 0.1 mm cells of the vertical approach and escape lines drawn so far
+    for path in program.paths:
+        ends = [segment.curve.start * 1e3 for segment in path.segments] + [path.segments[-1].curve.end * 1e3]
+        shift = np.zeros(3)
+        # among 10,000 random seams two may start or end at one spot, and the reader refuses two
+        # coinciding lines: such a seam is moved 0.3 mm at a time until its ends are free
+        while any(cell in taken for e in (ends[1], ends[2]) for cell in _cells(e + shift)):
+            shift += [0.3, 0.3, 0.0]
+        taken.update(_cells(ends[1] + shift)[:1] + _cells(ends[2] + shift)[:1])
+        for segment, a, b in zip(path.segments, ends[:-1], ends[1:]):
+            dxf.line(segment.label.text, tuple(float(v) for v in a + shift), tuple(float(v) for v in b + shift))
+    return dxf
+
+
+def _cells(point_mm) -> list:
+    """The 0.1 mm grid cell of a point (x, y) and its eight neighbours, the point's own first."""
+    x, y = int(round(point_mm[0] * 10)), int(round(point_mm[1] * 10))
+    return [(x, y)] + [(x + i, y + j) for i in (-1, 0, 1) for j in (-1, 0, 1) if i or j]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--seams", default="250,500,1000")

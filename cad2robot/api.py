@@ -149,10 +149,63 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
 
 @dataclass(frozen=True)
 class CompileResult:
-    """What `compile` did: the plan and every file it wrote."""
+    """What `compile` did: the plan and every file it wrote.
 
-    planned: object  # PlannedProgram
+    `planned` is None when the programs came from the cache (`cached`); `report` is report.json's
+    content as a dict either way.
+    """
+
+    planned: object  # PlannedProgram, or None on a cache hit
     written: tuple[Path, ...]
+    report: dict | None = None
+    cached: bool = False
+
+
+@dataclass(frozen=True)
+class CompiledFiles:
+    """One drawing compiled to bytes: the program files and report.json. What `compile` writes and
+    what a `batch` worker sends back."""
+
+    programs: dict  # file name -> exact bytes
+    report: bytes  # report.json
+    planned: object = None  # the PlannedProgram (None when the bytes came from the cache)
+    cached: bool = False
+
+
+def compile_files(path, cell, target: str | None = None, *, simulate: bool = False, force_target: bool = False,
+                  progress=None, reader_options: dict | None = None, name: str | None = None, main: bool = False,
+                  warn=None) -> CompiledFiles:
+    """Load, plan and emit one drawing for a loaded `Cell`, writing nothing: the one code path of
+    `compile` and of every `batch` job. The programs depend on the drawing's file name, not its folder.
+    `name` / `main` as in `emit`; `warn` is called with the drawing's warnings once it is read."""
+    from compiler.report import report_text
+
+    program = load(path, cell=cell, **(reader_options or {}))
+    if warn is not None:
+        warn(program.warnings)
+    choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
+    planned = plan(program, cell, progress=progress)
+    files = emit(planned, target, simulate, force_target=force_target, name=name, main=main)
+    return CompiledFiles(files, report_text(planned.report, program.warnings).encode("utf-8"), planned)
+
+
+def cache_key(path, cell, target: str | None = None, *, simulate: bool = False, force_target: bool = False,
+              reader_options: dict | None = None, name: str | None = None, main: bool = False) -> str:
+    """The content address of `compile_files(path, cell, target, ...)` (see `cad2robot.cache.compile_key`)."""
+    from cad2robot import cache
+    from importers.errors import InputError
+
+    options = dict(reader_options or {})
+    try:
+        drawing = Path(path).read_bytes()
+        workpieces = [(str(w), Path(w).read_bytes()) for w in options.get("workpiece", ())]
+    except OSError as error:
+        raise InputError(f"cannot read: {error.strerror or error}", file=getattr(error, "filename", None) or str(path),
+                         hint="check the path") from None
+    target_name, emitter = choose_target(cell.robot, target, force_target)
+    return cache.compile_key(drawing_name=Path(path).name, drawing=drawing, workpieces=workpieces, cell=cell,
+                             target=target_name, emitter=emitter, simulate=simulate, force_target=force_target,
+                             reader_options=options, program_options={"name": name, "main": bool(main)})
 
 
 def refuse_overwriting_another_program(outputs: dict) -> None:
@@ -184,34 +237,53 @@ def refuse_overwriting_another_program(outputs: dict) -> None:
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, simulate: bool = False, force_target: bool = False, report=None, trajectory=None,
             preview=None, progress=None, reader_options: dict | None = None, name: str | None = None,
-            main: bool = False, warn=None) -> CompileResult:
+            main: bool = False, warn=None, cache=None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
     file fails none is left; a program file that would replace another program is refused
     (`OutputError`). `cell` is a loaded `Cell`; otherwise `cell_file` or the robot's default cell is
     read. `name` / `main` as in `emit`. `report`, `trajectory` and `preview` are extra output paths.
-    `warn` is called with the drawing's warning records once it is read, before anything is planned
-    or written.
+    `warn` is called with the drawing's warnings once it is read, before anything is planned or
+    written (on a cache hit: the stored ones). `cache` is a folder of `cad2robot.cache` entries: a
+    hit writes the stored programs (and report) without planning; `trajectory` and `preview` need
+    the plan, so with them the plan is always made (and stored).
     """
-    from compiler.report import report_text, trajectory_text
+    import json
+
+    from cad2robot.cache import Cache
 
     if cell is None:
         cell = load_cell(robot, cell_file)
-    program = load(path, cell=cell, **(reader_options or {}))
-    if warn is not None:
-        warn(program.warnings)
-    choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
-    planned = plan(program, cell, progress=progress)
-    files = emit(planned, target, simulate, force_target=force_target, name=name, main=main)
-    outputs: dict = {Path(out_dir) / file: data for file, data in files.items()}
+    options = dict(reader_options or {})
+    store = key = entry = None
+    if cache is not None:
+        store = Cache(cache)
+        key = cache_key(path, cell, target, simulate=simulate, force_target=force_target, reader_options=options,
+                        name=name, main=main)
+        entry = None if (trajectory or preview) else store.get(key)
+    if entry is not None:
+        result = CompiledFiles(entry.files, entry.report, None, cached=True)
+        if warn is not None:
+            warn([w["message"] for w in json.loads(entry.report).get("warnings", [])])
+    else:
+        result = compile_files(path, cell, target, simulate=simulate, force_target=force_target, progress=progress,
+                               reader_options=options, name=name, main=main, warn=warn)
+        if store is not None:
+            store.put(key, result.programs, result.report)
+    outputs: dict = {Path(out_dir) / file: data for file, data in result.programs.items()}
     refuse_overwriting_another_program(outputs)
     if report:
-        outputs[Path(report)] = report_text(planned.report, program.warnings).encode("utf-8")
+        outputs[Path(report)] = result.report
     if trajectory:
-        outputs[Path(trajectory)] = trajectory_text(planned).encode("utf-8")
+        from compiler.report import write_trajectory
+
+        planned = result.planned
+        outputs[Path(trajectory)] = lambda tmp: write_trajectory(tmp, planned)  # streamed, not held as text
     if preview:
         from cad2robot import preview as page
 
+        planned = result.planned
         outputs[Path(preview)] = lambda tmp: page.write_html(planned, tmp)
-    return CompileResult(planned, tuple(write_atomically(outputs)))
+    written = tuple(write_atomically(outputs))
+    return CompileResult(result.planned, written, json.loads(result.report), result.cached)
