@@ -109,6 +109,7 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
         piece_targets: dict[int, list[tuple[int, int]]] = {}  # piece -> (motion id, local sample) of its targets
         note = (notes or {}).get(pi)
         first_weld = len(motions)
+        inner: set[int] = set()  # motions whose zone is the planner's own (z1 inside a segment), not a label's
         for j, pc in enumerate(pm.pieces):
             g0 = pm.start[j]
             speed = solution.speeds[j]
@@ -135,6 +136,8 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
                 ends = sorted({(k + 1) * per for k in range(pc.arc_sub)} | inside)
                 for a, e in zip([0] + ends[:-1], ends):
                     zone = pc.zone_end if e == n - 1 else pc.inner_zone
+                    if e != n - 1 or not pc.label_zone_end:
+                        inner.add(len(motions))
                     targets.append((len(motions), e))
                     if e - a >= 2:
                         motions.append(Motion(MotionKind.CIRCULAR, pc.role, target(g0 + e), speed, zone, pc.arc_on,
@@ -148,6 +151,8 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
                 ends.add(n - 1)
                 for e in sorted(ends):
                     zone = pc.zone_end if e == n - 1 else pc.inner_zone
+                    if e != n - 1 or not pc.label_zone_end:
+                        inner.add(len(motions))
                     targets.append((len(motions), e))
                     motions.append(Motion(MotionKind.LINEAR, pc.role, target(g0 + e), speed, zone, pc.arc_on,
                                           **common))
@@ -157,6 +162,7 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
                 run = []
         if run:
             blocks.append(_run_block(pm, solution, run, piece_targets, settings))
+        _fit_inner_zones(motions, first_weld, inner)
         if note is not None:
             welding = [k for k in range(first_weld, len(motions)) if motions[k].arc_on]
             if welding:
@@ -167,6 +173,28 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
                           joint_speed_fraction=settings.joint_move_speed_ratio))
     joint_move(home.q, len(motions) - 1)
     return motions, blocks
+
+
+IN_PLACE_M = 1e-4  # a move shorter than this is no place a zone could cut past (postprocessors.base.IN_PLACE_MM)
+
+
+def _fit_inner_zones(motions: list, first: int, inner: set[int]) -> None:
+    """The planner's own zones (z1 at the targets inside a segment) no wider than the moves around
+    their target, so that they never cut past a neighbouring target; a label's zone is the label's
+    (a target refuses one wider than its moves, docs/postprocessors.md). Moves shorter than
+    IN_PLACE_M (a reorientation in place, a step across a joined gap) are passed over."""
+    at = [np.asarray(m.target.pose)[:3, 3] for m in motions[first:]]
+    for k in sorted(inner):
+        i = k - first
+        if motions[k].zone_m <= 0:
+            continue
+        before = next((g for g in (float(np.linalg.norm(at[j] - at[i])) for j in range(i - 1, -1, -1))
+                       if g > IN_PLACE_M), None)
+        after = next((g for g in (float(np.linalg.norm(at[j] - at[i])) for j in range(i + 1, len(at)))
+                      if g > IN_PLACE_M), None)
+        room = min([g for g in (before, after) if g is not None], default=None)
+        if room is not None and motions[k].zone_m > room:
+            motions[k] = dataclasses.replace(motions[k], zone_m=room)
 
 
 def _run_block(pm, solution, piece_ids: list[int], piece_targets: dict, settings) -> Block:

@@ -67,6 +67,7 @@ class Piece:
     targets: list = field(default_factory=list)  # local sample indices of curve targets
     anchor: int | None = None  # segment a generated move belongs to (for messages)
     inner_zone: float = 0.0  # m, zone of inner targets (drawn pieces: z1 or the label's; else fine)
+    label_zone_end: bool = False  # zone_end is the label's (the segment's last piece), not the planner's z1
 
     @property
     def length(self) -> float:
@@ -230,6 +231,7 @@ def build_path(index: int, path: Path, program: WeldProgram, settings: PlanSetti
         # the label's zone at the end of its segment; inside a segment z1 at smooth joins and
         # fine at corners (the TCP must not cut a corner of the seam)
         pc.zone_end = label_zone if last_of_segment else pc.inner_zone
+        pc.label_zone_end = last_of_segment
         if last_of_segment and label_zone <= 0:
             pc.stop_end = True
         if k + 1 < len(drawn):

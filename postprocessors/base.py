@@ -221,6 +221,11 @@ class Emitter:
             problems += [EmitError(f"{self.where(motion, index)}: {fault}") for fault in faults]
         return problems
 
+    # a move shorter than this does not count as a place the zone could cut past: a corner's
+    # reorientation in place (0 mm), or a step across a gap the reader joined (under --join-tol-mm);
+    # it is the repeatability of the family's arms (0.1 mm, the IRB 1500's: REFERENCE.md section 5)
+    IN_PLACE_MM = 0.1
+
     def zone_problems(self) -> list[ZoneError]:
         """Every fly-by zone wider than `max_zone_m`, than its own move or than the move after it.
 
@@ -230,20 +235,31 @@ class Emitter:
         clamped: the label is what must change.
         """
         moves = [step for step in self.steps if isinstance(step, Move)]
+        at = [m_to_mm(np.asarray(move.motion.target.pose, dtype=float)[:3, 3]) for move in moves]
         problems = []
-        for move, after in zip(moves, moves[1:] + [None]):
+        for k, move in enumerate(moves):
             zone_mm = m_to_mm(move.zone_m)
             if zone_mm <= 0:
                 continue
-            here = m_to_mm(np.asarray(move.motion.target.pose, dtype=float)[:3, 3])
+            here = at[k]
             limits = [(m_to_mm(self.max_zone_m), f"the {text.trimmed(m_to_mm(self.max_zone_m), 1)} mm that "
                        f"target {self.name} writes at most")]
+            # a reorientation in place (a corner of the seam) moves the torch, not the TCP, and a step
+            # within the repeatability is no place either: the zone is held against the moves that go
+            # somewhere, before and after the point
             if move.start is not None:
                 came = float(np.linalg.norm(here - m_to_mm(np.asarray(move.start.pose)[:3, 3])))
-                limits.append((came, f"its own move ({text.trimmed(came, 2)} mm)"))
-            if after is not None:
-                goes = float(np.linalg.norm(m_to_mm(np.asarray(after.motion.target.pose)[:3, 3]) - here))
-                limits.append((goes, f"the {text.trimmed(goes, 2)} mm to the next target"))
+                back = k - 1
+                while came <= self.IN_PLACE_MM and back >= 0:
+                    start = moves[back].start
+                    came = 0.0 if start is None else float(np.linalg.norm(here - m_to_mm(np.asarray(start.pose)[:3, 3])))
+                    back = back - 1 if start is not None else -1
+                if came > self.IN_PLACE_MM:
+                    limits.append((came, f"its own move ({text.trimmed(came, 2)} mm)"))
+            ahead = next((float(np.linalg.norm(p - here)) for p in at[k + 1:]
+                          if np.linalg.norm(p - here) > self.IN_PLACE_MM), None)
+            if ahead is not None:
+                limits.append((ahead, f"the {text.trimmed(ahead, 2)} mm to the next target"))
             for limit, what in limits:
                 if zone_mm > limit + 1e-6:
                     src = move.motion.source

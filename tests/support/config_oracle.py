@@ -14,7 +14,9 @@ import numpy as np
 
 from compiler import pinmodel
 
-_SNAP_DEG = 1e-6  # a value this close to a boundary (deg) counts as on it: IK rounding
+# a value this close to a boundary (deg) counts as on it: IK rounding. 1e-9 rad, the convention of
+# compiler/confdata.py (BOUNDARY_SNAP_RAD): a hair beyond it is in the next quadrant
+_SNAP_DEG = math.degrees(1e-9)
 
 
 def _deg(angle_rad: float) -> float:
