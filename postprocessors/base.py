@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import hashlib
 import math
-import os
 import re
 from dataclasses import dataclass
 
@@ -310,8 +309,10 @@ class Emitter:
     @property
     def program_id(self) -> str:
         """8 hex digits naming the drawing and program this is (`PROGRAM_ID`): the same drawing
-        compiled again has the same id, another drawing (or the same one under another name) not."""
-        source = os.path.normpath(self.planned.source_file.replace("\\", "/")) if self.planned.source_file else ""
+        compiled again has the same id, another drawing (or the same one under another name) not.
+        The drawing counts by its file name, not its folder: compiled from another working folder,
+        or by a `batch` worker from its copy, a drawing keeps its id (and its bytes)."""
+        source = self.planned.source_file.replace("\\", "/").rsplit("/", 1)[-1] if self.planned.source_file else ""
         return hashlib.sha1(f"{self.planned.name}\0{source}\0{self.program_name}".encode("utf-8")).hexdigest()[:8]
 
     def point_name(self, index: int, motion: Motion, target: Target, joint: bool) -> str:

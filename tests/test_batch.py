@@ -31,7 +31,7 @@ def part(k: int) -> DxfWriter:
     x1 = x0 + 40.0 + (k % 3) * 10.0
     dxf.line(BOOK_APPROACH, (x0, y, 40.0), (x0, y, 0.0))
     dxf.line(BOOK_WELD, (x0, y, 0.0), (x1, y, 0.0))
-    dxf.line(BOOK_ESCAPE, (x1, y, 0.0), (x1, y, 40.0))
+    dxf.line(BOOK_ESCAPE, (x1, y, 0.0), (x1, y, 60.0))  # longer than its label's 50 mm zone
     return dxf
 
 
@@ -40,7 +40,7 @@ def broken() -> DxfWriter:
     dxf = DxfWriter("mm")
     dxf.line(BOOK_APPROACH, (3000.0, 0.0, 40.0), (3000.0, 0.0, 0.0))
     dxf.line(BOOK_WELD, (3000.0, 0.0, 0.0), (3050.0, 0.0, 0.0))
-    dxf.line(BOOK_ESCAPE, (3050.0, 0.0, 0.0), (3050.0, 0.0, 40.0))
+    dxf.line(BOOK_ESCAPE, (3050.0, 0.0, 0.0), (3050.0, 0.0, 60.0))
     return dxf
 
 

@@ -6,7 +6,7 @@
 MODULE MOD_insert_we2fr
   ! insert_weld_groups from insert_weld_groups.dxf, written by cad2robot for irb1400 (ABB S4C+ RAPID)
   ! work object: drawing origin; tool: tWeldGun
-  ! cad2robot id e12825bf
+  ! cad2robot id 9f9ea2aa
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm

@@ -1,7 +1,7 @@
 MODULE MOD_pipe_on_plate
   ! pipe_on_plate from pipe_on_plate.dxf, written by cad2robot for irb140 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
-  ! cad2robot id d8b39a45
+  ! cad2robot id f071ea0e
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm

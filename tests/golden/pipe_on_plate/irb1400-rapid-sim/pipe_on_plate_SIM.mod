@@ -1,7 +1,7 @@
 MODULE MOD_pipe_on_plate_SIM
   ! pipe_on_plate from pipe_on_plate.dxf, written by cad2robot for irb1400 (ABB IRC5 RAPID)
   ! work object: drawing origin; tool: tWeldGun
-  ! cad2robot id 4411422e
+  ! cad2robot id 4201ca87
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
   PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
