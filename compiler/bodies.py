@@ -200,6 +200,12 @@ class Clearances:
     links: np.ndarray  # (N,) links vs workpiece and fixtures, and every self-collision pair
     links_pair: tuple[str, ...]
 
+    def margin(self, settings) -> np.ndarray:
+        """(N,) m: the smaller of the two clearances less its threshold (`torch_clearance_mm`,
+        `link_clearance_mm`); < 0 where a body is too close."""
+        return np.minimum(self.torch - settings.threshold("torch_clearance"),
+                          self.links - settings.threshold("link_clearance"))
+
     def part(self, start: int, stop: int) -> "Clearances":
         """The samples start..stop-1 (one path of a batch measured together)."""
         return Clearances(self.torch[start:stop], self.torch_pair[start:stop], self.links[start:stop],

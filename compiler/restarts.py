@@ -166,9 +166,7 @@ def _move_clear(cell, scene, program, before, after, routed: bool) -> bool:
         start, end = Target(before.poses[-1], before.q[-1]), Target(after.poses[0], after.q[0])
         return route(cell, scene, program, start, end, sampling=False) is not None
     q = joint_line(before.q[-1], after.q[0])
-    c = clearances(scene, q, np.zeros(len(q), dtype=bool))
-    return (float(c.torch.min()) >= cell.settings.threshold("torch_clearance")
-            and float(c.links.min()) >= cell.settings.threshold("link_clearance"))
+    return float(clearances(scene, q, np.zeros(len(q), dtype=bool)).margin(cell.settings).min()) >= 0.0
 
 
 def _where(path: Path) -> str:

@@ -419,9 +419,7 @@ def _forbid_colliding_turns(search: KnotSearch, cand: Candidate, values: dict, s
             q = search.q.reshape(-1, 6)[states]
             knot_of_state = states // (k_n * nb)
             tip_free = (np.zeros(len(search.knots), dtype=bool) if near is None else near[search.knots])[knot_of_state]
-            found = clearances(scene, q, tip_free)
-            hits = ((found.torch < settings.threshold("torch_clearance"))
-                    | (found.links < settings.threshold("link_clearance")))
+            hits = clearances(scene, q, tip_free).margin(settings) < 0.0
             search.score.reshape(-1)[states[hits]] = UNREACHABLE
     samples = np.flatnonzero(bad)
     m = np.clip(np.searchsorted(search.knots, samples, side="right") - 1, 0, len(search.knots) - 1)

@@ -63,9 +63,7 @@ def _measure(cell, scene, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     not move it): what `_travel` needs. The link frames are worked out once for both."""
     frames = scene.robot.link_frames(q)  # (M, 8, 4, 4)
     a, b = place_frames(frames, scene.bodies)
-    c = clearances(scene, q, np.zeros(len(q), dtype=bool), placed=(a, b))
-    settings = cell.settings
-    margin = np.minimum(c.torch - settings.threshold("torch_clearance"), c.links - settings.threshold("link_clearance"))
+    margin = clearances(scene, q, np.zeros(len(q), dtype=bool), placed=(a, b)).margin(cell.settings)
     origins = frames[:, 1:7, :3, 3]  # (M, 6, 3): a point on each joint axis
     body_frames = np.array([body.frame for body in scene.bodies])
     ends = np.concatenate([a, b], axis=1)  # (M, 2B, 3)
