@@ -18,6 +18,7 @@ from ..ir import Source
 from ..limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
 from . import entities as ent
 from .batch import PAPER, batch_entities
+from .bulk import Group
 from .scan import key_text
 from .tags import Tags, decode_escapes, load_tags, units_of
 
@@ -29,7 +30,9 @@ class _Curve(DrawingCurve):
     """A DrawingCurve whose primitive, flattening and source are built on first use.
 
     The parsers validate every number while reading, so building cannot fail later; reading
-    a 50 MB drawing stays close to the cost of splitting it into lines.
+    a 50 MB drawing stays close to the cost of splitting it into lines. The first primitive
+    or flattening asked of a curve builds those of its whole group (`bulk.Group`: the curves
+    of one placement) in bulk; a curve the group leaves unset is built here, one by one.
     """
 
     @property
@@ -37,7 +40,13 @@ class _Curve(DrawingCurve):
         d = self.__dict__
         value = d.get("_primitive")
         if value is None:
-            proto, (matrix, scale) = d["_proto"], d["_place"]
+            group = d["_group"]
+            if not group.built:
+                group.build()
+                value = d.get("_primitive")
+                if value is not None:
+                    return value
+            proto, (matrix, scale) = d["_proto"], group.place
             value = d["_primitive"] = proto[4](proto[5], matrix, scale)
         return value
 
@@ -50,7 +59,13 @@ class _Curve(DrawingCurve):
         d = self.__dict__
         value = d.get("_points")
         if value is None:
-            value = self.primitive.flatten(d["_tol"][0])
+            group = d["_group"]
+            if not group.built:
+                group.build()
+                value = d.get("_points")
+                if value is not None:
+                    return value
+            value = self.primitive.flatten(group.tol)
             value.setflags(write=False)
             d["_points"] = value
         return value
@@ -65,7 +80,7 @@ class _Curve(DrawingCurve):
         value = d.get("_source")
         if value is None:
             kind, _, handle, pair = d["_proto"][:4]
-            tol, file, path = d["_tol"]
+            file, path = d["_where"]
             if handle.__class__ is int:  # the bytes of a short handle (`scan.short_keys`)
                 handle = key_text(handle)
             value = d["_source"] = Source(file, d["layer"], kind, (handle.strip() or None) if handle else None,
@@ -540,8 +555,9 @@ class _Reader:
         curves = self.curves
         identity = matrix is self.base_matrix
         # shared by every curve placed here: how to build the primitive and the Source
-        place = (None if identity else matrix, self.scale)
-        context = (self.tol, self.file, path)
+        group = Group((None if identity else matrix, self.scale), self.tol)
+        group_append = group.curves.append
+        where = (self.file, path)
         layer_names = self.layer_names
         layer_of = self.layer
         new = _new
@@ -559,9 +575,10 @@ class _Reader:
                 cd["layer"] = layer
                 cd["kind"] = kind
                 cd["_proto"] = proto
-                cd["_place"] = place
-                cd["_tol"] = context
+                cd["_group"] = group
+                cd["_where"] = where
                 append(c)
+                group_append(c)
             elif kind == "INSERT":
                 self.expand(data, matrix, layer, path, s)
             elif kind == "FACE":
