@@ -56,6 +56,9 @@ class Curve:
     curve. `reversed()`, `scaled(k)` and `transformed(M)` (4x4 affine) return new curves.
     """
 
+    # slots, no instance dict: a 50 MB drawing makes half a million primitives, and a bulk
+    # builder (importers/dxf/bulk.py) fills them field by field through the slot descriptors
+    __slots__ = ()
     kind = "curve"
 
     @property
@@ -114,7 +117,7 @@ class Curve:
         raise NotImplementedError
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class Line(Curve):
     """Straight segment from `p0` to `p1`."""
 
@@ -167,7 +170,7 @@ class Line(Curve):
         return Line(_apply(matrix, self.p0), _apply(matrix, self.p1))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class Arc(Curve):
     """Circular arc: from `start_point`, turning `sweep` radians (0 < sweep <= 2 pi)
     counter-clockwise about the unit `normal`, around `center` at `radius`.
@@ -253,7 +256,7 @@ class Arc(Curve):
         return Ellipse(_apply(matrix, self.center), u_axis, v_axis, 0.0, self.sweep)
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class Ellipse(Curve):
     """Elliptical arc p(t) = center + cos(t) u_axis + sin(t) v_axis, t from t0 to t1 (t1 > t0).
 
@@ -320,7 +323,7 @@ class Ellipse(Curve):
         return Ellipse(_apply(matrix, self.center), a @ self.u_axis, a @ self.v_axis, self.t0, self.t1)
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class Polyline(Curve):
     """Straight pieces through `points` (N >= 2, (N, 3)); used for already-flattened data."""
 
@@ -376,7 +379,7 @@ class Polyline(Curve):
         return Polyline(_apply(np.asarray(matrix, dtype=float), self.points))
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class Composite(Curve):
     """Pieces joined end to end (an LWPOLYLINE of lines and bulge arcs, say)."""
 
@@ -475,7 +478,7 @@ def _de_boor(knots: np.ndarray, degree: int, control: np.ndarray, t: np.ndarray)
     return d[:, degree]
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, slots=True)
 class Spline(Curve):
     """NURBS curve: `degree`, `control_points` (N, 3), `knots` (N + degree + 1, non-decreasing,
     any offset, negative allowed), optional positive `weights` (N,).

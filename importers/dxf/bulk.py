@@ -13,6 +13,9 @@ from __future__ import annotations
 
 import gc
 import math
+from collections import deque
+from itertools import repeat
+from operator import itemgetter
 
 import numpy as np
 
@@ -22,7 +25,6 @@ from . import entities as ent
 
 _new = object.__new__
 _LINE, _ARC, _OTHER = 0, 1, 2  # piece kinds (_OTHER: an arc placed as an ellipse, built one by one)
-_CHUNK_POINTS = 1 << 20  # flattening temporaries stay within a few tens of MB
 
 
 class Group:
@@ -72,9 +74,14 @@ class _Pieces:
         n = len(owner)
         self.add(owner, np.ones(n, dtype=np.int8), start, np.zeros((n, 3)), center, normal, r, sweep)
 
-    def table(self):
+    def table(self, n_curves: int):
+        """The pieces ordered by curve: a curve's pieces are one run of one part, in order."""
         owner, kind, p, q, c, nrm, r, s = (np.concatenate(column) for column in zip(*self.parts))
-        order = np.argsort(owner, kind="stable")  # each part lists its curves' pieces in order
+        count = np.bincount(owner, minlength=n_curves)
+        run = np.flatnonzero(np.concatenate([[True], owner[1:] != owner[:-1]]))
+        rank = np.arange(len(owner)) - np.repeat(run, np.diff(np.append(run, len(owner))))
+        order = np.empty(len(owner), dtype=np.int64)
+        order[(np.cumsum(count) - count)[owner] + rank] = np.arange(len(owner))
         return owner[order], kind[order], p[order], q[order], c[order], nrm[order], r[order], s[order]
 
 
@@ -107,12 +114,15 @@ def _lw_pieces(pieces: _Pieces, lw, entity_index, owners) -> None:
     px, py, qx, qy = xs[pi], ys[pi], xs[qi], ys[qi]
     z = elevation[index][edge_of]
     dx, dy = qx - px, qy - py
-    # math's hypot and atan, as `entities.bulge_pieces`: a tiny bulge's centre is as far away
-    # as one over the bulge, and one unit in the last place of its chord would move it
-    chord = np.fromiter(map(math.hypot, dx.tolist(), dy.tolist()), dtype=float, count=len(dx))
+    chord = np.hypot(dx, dy)
     bulge = bulges[pi]
     keep = chord >= 1e-12  # equal z: a zero chord is no piece
     is_arc = keep & (np.abs(bulge) >= 1e-12)
+    # an arc's chord by math's hypot, as `entities.bulge_pieces`: a tiny bulge's centre is as
+    # far away as one over the bulge, and one unit in the last place of its chord would move it
+    arc_at = np.flatnonzero(is_arc)
+    chord[arc_at] = np.fromiter(map(math.hypot, dx[arc_at].tolist(), dy[arc_at].tolist()), dtype=float,
+                                count=len(arc_at))
     is_line = keep & ~is_arc
     # a polyline left without any piece is one zero-length line at its first vertex
     has_piece = np.bincount(edge_of[keep], minlength=len(index)) > 0
@@ -152,93 +162,90 @@ def _lw_pieces(pieces: _Pieces, lw, entity_index, owners) -> None:
     pieces.lines(owners[lonely], first, first * ones[:, None])
 
 
+_BATCH_LINE, _BATCH_ARC, _BATCH_LW, _MAKE_LINE, _MAKE_ARC, _MAKE_PATH, _ONE_BY_ONE = range(7)
+_MAKER_CODE = {batch._make_line_row: _BATCH_LINE, batch._make_arc_row: _BATCH_ARC, batch._make_lw: _BATCH_LW,
+               ent.make_line: _MAKE_LINE, ent.make_arc: _MAKE_ARC, ent.make_path: _MAKE_PATH}
+
+
 def _gather(curves):
-    """The group's curves -> (local piece table or None, composite flags, curves left to build one by one)."""
+    """The group's curves -> (local piece table or None, composite flags, curves left to build one by one).
+
+    Each curve's proto says how the per-curve path would build it (`proto[4](proto[5], ...)`);
+    the batch pass's protos point into its shared tables (row i of the LINE rows, say)."""
     pieces = _Pieces()
-    composite = np.zeros(len(curves), dtype=bool)
-    rows_of: dict[tuple, tuple] = {}  # (maker, id(batch table)) -> (maker, table, [entity index], [curve index])
-    line_rows, line_owner = [], []
-    arc_rows, arc_ocs, arc_owner = [], [], []
-    path_owner, path_kind, path_p, path_q, path_c, path_n, path_r, path_s = ([] for _ in range(8))
-    one_by_one = []
-    make_line_row, make_arc_row, make_lw = batch._make_line_row, batch._make_arc_row, batch._make_lw
-    make_line, make_arc, make_path = ent.make_line, ent.make_arc, ent.make_path
-    zero3 = (0.0, 0.0, 0.0)
-    for k, curve in enumerate(curves):
-        d = curve.__dict__
-        if "_primitive" in d or "_points" in d:
-            continue
-        proto = d["_proto"]
-        maker, data = proto[4], proto[5]
-        if maker is make_line_row or maker is make_arc_row or maker is make_lw:
-            table, i = data
-            entry = rows_of.get((maker, id(table)))
-            if entry is None:
-                entry = rows_of[(maker, id(table))] = (maker, table, [], [])
-            entry[2].append(i)
-            entry[3].append(k)
-            if maker is make_lw:
-                composite[k] = True
-        elif maker is make_line:
-            line_rows.append(data)
-            line_owner.append(k)
-        elif maker is make_arc:
-            arc_rows.append(data[:6])
-            arc_ocs.append(data[6])
-            arc_owner.append(k)
-        elif maker is make_path:
-            composite[k] = True
-            for piece in data:
-                path_owner.append(k)
-                if piece[0] == "L":
-                    path_kind.append(_LINE)
-                    path_p.append(piece[1])
-                    path_q.append(piece[2])
-                    path_c.append(zero3)
-                    path_n.append(zero3)
-                    path_r.append(0.0)
-                    path_s.append(0.0)
-                else:
-                    _, center, normal, r, start, sweep = piece
-                    path_kind.append(_ARC)
-                    path_p.append(start)
-                    path_q.append(zero3)
-                    path_c.append(center)
-                    path_n.append(normal)
-                    path_r.append(r)
-                    path_s.append(sweep)
-        else:
-            one_by_one.append(k)
-    for maker, table, index, owners in rows_of.values():
-        if maker is make_lw:
-            _lw_pieces(pieces, table, index, owners)
-            continue
-        rows = table[np.asarray(index, dtype=np.int64)]
-        if maker is make_line_row:
-            pieces.lines(owners, rows[:, 0:3], rows[:, 3:6])
-        else:
-            center, start = _arc_rows(rows)
-            normal = np.zeros((len(rows), 3))
-            normal[:, 2] = 1.0
-            pieces.arcs(owners, center, normal, rows[:, 3], start, rows[:, 5])
-    if line_rows:
-        rows = np.array(line_rows, dtype=float)
+    protos = list(map(itemgetter("_proto"), map(vars, curves)))
+    makers = list(map(itemgetter(4), protos))
+    datas = list(map(itemgetter(5), protos))
+    code = np.fromiter(map(_MAKER_CODE.get, makers, repeat(_ONE_BY_ONE)), dtype=np.int8, count=len(curves))
+    composite = (code == _BATCH_LW) | (code == _MAKE_PATH)
+    in_batch = np.flatnonzero(code <= _BATCH_LW)
+    if len(in_batch):
+        chosen = list(map(datas.__getitem__, in_batch.tolist()))  # (table, row) pairs
+        tables = list(map(itemgetter(0), chosen))
+        table_id = np.fromiter(map(id, tables), dtype=np.int64, count=len(chosen))
+        row = np.fromiter(map(itemgetter(1), chosen), dtype=np.int64, count=len(chosen))
+        which = code[in_batch]
+        # one batch pass makes one table per type (several ENTITIES sections make several passes)
+        for key in dict.fromkeys(table_id.tolist()):
+            mask = table_id == key
+            at = int(np.argmax(mask))
+            owners, index, table = in_batch[mask], row[mask], tables[at]
+            if which[at] == _BATCH_LW:
+                _lw_pieces(pieces, table, index, owners)
+                continue
+            rows = table[index]
+            if which[at] == _BATCH_LINE:
+                pieces.lines(owners, rows[:, 0:3], rows[:, 3:6])
+            else:
+                center, start = _arc_rows(rows)
+                normal = np.zeros((len(rows), 3))
+                normal[:, 2] = 1.0
+                pieces.arcs(owners, center, normal, rows[:, 3], start, rows[:, 5])
+    # the per-entity parsers' protos (blocks, extrusions, POLYLINE): plain tuples, gathered one by one
+    line_owner = np.flatnonzero(code == _MAKE_LINE)
+    if len(line_owner):
+        rows = np.array([datas[k] for k in line_owner.tolist()], dtype=float).reshape(-1, 6)
         pieces.lines(line_owner, rows[:, 0:3], rows[:, 3:6])
-    if arc_rows:
-        rows = np.array(arc_rows, dtype=float)
+    arc_owner = np.flatnonzero(code == _MAKE_ARC)
+    if len(arc_owner):
+        data = [datas[k] for k in arc_owner.tolist()]
+        rows = np.array([d[:6] for d in data], dtype=float).reshape(-1, 6)
         center, start = _arc_rows(rows)
         normal = np.zeros((len(rows), 3))
         normal[:, 2] = 1.0
-        tilted = [j for j, ocs in enumerate(arc_ocs) if ocs is not None]
-        if tilted:
-            ocs = np.stack([arc_ocs[j] for j in tilted])
-            center[tilted] = np.einsum("nij,nj->ni", ocs, center[tilted])
-            start[tilted] = np.einsum("nij,nj->ni", ocs, start[tilted])
-            normal[tilted] = ocs[:, :, 2]
+        tilted = [j for j, d in enumerate(data) if d[6] is not None]
+        if tilted:  # `entities.make_arc`: ocs @ centre, ocs @ start, the OCS z axis
+            for j in tilted:
+                ocs = data[j][6]
+                center[j], start[j], normal[j] = ocs @ center[j], ocs @ start[j], ocs[:, 2]
         pieces.arcs(arc_owner, center, normal, rows[:, 3], start, rows[:, 5])
-    if path_owner:
-        pieces.add(path_owner, path_kind, path_p, path_q, path_c, path_n, path_r, path_s)
-    return (pieces.table() if pieces.parts else None), composite, one_by_one
+    path_owner = np.flatnonzero(code == _MAKE_PATH)
+    if len(path_owner):
+        zero3 = (0.0, 0.0, 0.0)
+        owner, kind, p, q, c, nrm, r, sw = ([] for _ in range(8))
+        for k in path_owner.tolist():
+            for piece in datas[k]:
+                owner.append(k)
+                if piece[0] == "L":
+                    kind.append(_LINE)
+                    p.append(piece[1])
+                    q.append(piece[2])
+                    c.append(zero3)
+                    nrm.append(zero3)
+                    r.append(0.0)
+                    sw.append(0.0)
+                else:
+                    _, center, normal, radius, start, sweep = piece
+                    kind.append(_ARC)
+                    p.append(start)
+                    q.append(zero3)
+                    c.append(center)
+                    nrm.append(normal)
+                    r.append(radius)
+                    sw.append(sweep)
+        pieces.add(owner, kind, p, q, c, nrm, r, sw)
+    one_by_one = np.flatnonzero(code == _ONE_BY_ONE).tolist()
+    return (pieces.table(len(curves)) if pieces.parts else None), composite, one_by_one
 
 
 def _unit_rows(v: np.ndarray) -> np.ndarray:
@@ -338,25 +345,27 @@ def _build_pieces(curves, table, composite, place, tol):
         out[piece_start[j]:piece_start[j + 1]] = points[skip[j]:]
     out.setflags(write=False)
     # the primitives: one object per piece, made as the dataclasses would (validated data)
-    for array in (p, q, c, nrm):
-        array.setflags(write=False)
     prims = _piece_objects(kind, p, q, c, nrm, r, s, others)
     # curve k owns pieces [piece_of[k], piece_of[k + 1]) and points [point_of[k], point_of[k + 1])
     owners = owner[first_piece]
-    piece_of = np.flatnonzero(first_piece).tolist() + [n_pieces]
-    point_of = piece_start[:-1][first_piece].tolist() + [total]
-    is_composite = composite[owners].tolist()
-    new = _new
-    for m, k in enumerate(owners.tolist()):
-        d = curves[k].__dict__
-        j0, j1 = piece_of[m], piece_of[m + 1]
-        if is_composite[m]:
-            prim = new(Composite)
-            prim.__dict__["pieces"] = tuple(prims[j0:j1])
-        else:
-            prim = prims[j0]
-        d["_primitive"] = prim
-        d["_points"] = out[point_of[m]:point_of[m + 1]]
+    piece_at = np.flatnonzero(first_piece)
+    point_of = piece_start[:-1][first_piece]
+    dicts = list(map(vars, map(curves.__getitem__, owners.tolist())))
+    parts = list(map(out.__getitem__, map(slice, point_of.tolist(), point_of[1:].tolist() + [total])))
+    whole = composite[owners]
+    single = np.empty(len(owners), dtype=object)
+    single[:] = None
+    single[~whole] = list(map(prims.__getitem__, piece_at[~whole].tolist()))
+    primitives = single.tolist()
+    if whole.any():
+        at = np.flatnonzero(whole)
+        ends = np.append(piece_at[1:], len(owner))
+        made = _made(Composite, len(at), pieces=map(tuple, map(prims.__getitem__, map(
+            slice, piece_at[at].tolist(), ends[at].tolist()))))
+        for m, prim in zip(at.tolist(), made):
+            primitives[m] = prim
+    deque(map(dict.__setitem__, dicts, repeat("_primitive"), primitives), 0)
+    deque(map(dict.__setitem__, dicts, repeat("_points"), parts), 0)
 
 
 def _flatten_into(out, piece_start, skip, kind, p, q, c, nrm, r, s, chords):
@@ -372,59 +381,64 @@ def _flatten_into(out, piece_start, skip, kind, p, q, c, nrm, r, s, chords):
     arcs = np.flatnonzero(kind == _ARC)
     if not len(arcs):
         return
-    # per arc: centre, e1 = (start - centre) / r, e2 = normal x e1, r, 1 / n, sweep
-    per_arc = np.empty((len(arcs), 12))
+    # arcs of one chord count n (and first point kept or not) make a regular (m, n + 1) grid:
+    # broadcasting over it needs no per-point copy of the arc's data
     radius = r[arcs]
     center = c[arcs]
     e1 = (p[arcs] - center) / radius[:, None]
-    per_arc[:, 0:3] = e1
-    per_arc[:, 3:6] = _cross_rows(nrm[arcs], e1)
-    per_arc[:, 6:9] = center
-    per_arc[:, 9] = radius
+    e2 = _cross_rows(nrm[arcs], e1)
     n = chords[arcs]
-    per_arc[:, 10] = 1.0 / n
-    per_arc[:, 11] = s[arcs]
     first = skip[arcs]
-    kept = n + 1 - first
-    row_shift = piece_start[arcs] - first  # out row = row_shift + sample number inside the arc
-    ends = np.cumsum(kept)
-    lo = 0
-    while lo < len(arcs):  # in chunks of about _CHUNK_POINTS points: the temporaries stay small
-        begin = int(ends[lo - 1]) if lo else 0
-        hi = max(lo + 1, int(np.searchsorted(ends, begin + _CHUNK_POINTS, side="right")))
-        counts = kept[lo:hi]
-        size = int(ends[hi - 1]) - begin
-        data = np.repeat(per_arc[lo:hi], counts, axis=0)
-        sample = np.arange(size) - np.repeat(np.concatenate([[0], np.cumsum(counts)[:-1]]) - first[lo:hi], counts)
-        # np.linspace(0, 1, n + 1): k * (1 / n), the last one exactly 1
-        u = sample * data[:, 10]
-        u[ends[lo:hi] - begin - 1] = 1.0
-        angle = u * data[:, 11]
-        points = np.cos(angle)[:, None] * data[:, 0:3]
-        points += np.sin(angle)[:, None] * data[:, 3:6]
-        points *= data[:, 9:10]
-        points += data[:, 6:9]
-        out[sample + np.repeat(row_shift[lo:hi], counts)] = points
-        lo = hi
+    key = 2 * n + first
+    order = np.argsort(key, kind="stable")
+    key = key[order]
+    bounds = np.flatnonzero(key[1:] != key[:-1]) + 1
+    for lo, hi in zip([0, *bounds.tolist()], [*bounds.tolist(), len(order)]):
+        at = order[lo:hi]
+        count, k0 = int(n[at[0]]), int(first[at[0]])
+        # np.linspace(0, 1, n + 1) and the rest as in `Arc.evaluate`, operation for operation
+        angle = np.linspace(0.0, 1.0, count + 1)[None, k0:] * s[arcs[at]][:, None]
+        cos, sin = np.cos(angle), np.sin(angle)
+        rows = (piece_start[arcs[at]][:, None] + np.arange(count + 1 - k0)[None, :]).reshape(-1)
+        # coordinate by coordinate: rows of n + 1 samples are long inner loops
+        points = np.empty(angle.shape + (3,))
+        flat = not (e1[at, 2].any() or e2[at, 2].any())
+        if flat:  # arcs in planes z = const: 0 cos + 0 sin, times r, plus the centre's z is that z
+            points[:, :, 2] = center[at, 2][:, None]
+        for axis in range(2 if flat else 3):
+            x = cos * e1[at, axis][:, None]
+            x += sin * e2[at, axis][:, None]
+            x *= radius[at][:, None]
+            x += center[at, axis][:, None]
+            points[:, :, axis] = x
+        out[rows] = points.reshape(-1, 3)
+
+
+def _made(cls, count: int, **fields) -> list:
+    """`count` objects of the slotted dataclass `cls`, each field set from its list through the
+    slot descriptor (what the constructor would store: the values are validated already)."""
+    objects = list(map(_new, repeat(cls, count)))
+    for name, values in fields.items():
+        deque(map(getattr(cls, name).__set__, objects, values), 0)
+    return objects
 
 
 def _piece_objects(kind, p, q, c, nrm, r, s, others) -> list:
-    new = _new
-    line_cls, arc_cls = Line, Arc
-    n = len(kind)
-    prims = [None] * n
-    kinds = kind.tolist()
-    pv, qv, cv, nv = list(p), list(q), list(c), list(nrm)
-    rl, sl = r.tolist(), s.tolist()
-    for j in range(n):
-        kj = kinds[j]
-        if kj == 0:
-            o = new(line_cls)
-            o.__dict__.update(p0=pv[j], p1=qv[j])
-        elif kj == 1:
-            o = new(arc_cls)
-            o.__dict__.update(center=cv[j], normal=nv[j], radius=rl[j], start_point=pv[j], sweep=sl[j])
-        else:
-            o = others[j][0]
-        prims[j] = o
-    return prims
+    """Line and Arc objects of the pieces (the Ellipses from `others`), from read-only rows."""
+    prims = np.empty(len(kind), dtype=object)
+    lines = np.flatnonzero(kind == _LINE)
+    if len(lines):
+        p0, p1 = p[lines], q[lines]
+        p0.setflags(write=False)
+        p1.setflags(write=False)
+        prims[lines] = _made(Line, len(lines), p0=list(p0), p1=list(p1))
+    arcs = np.flatnonzero(kind == _ARC)
+    if len(arcs):
+        start, center, normal = p[arcs], c[arcs], nrm[arcs]
+        for array in (start, center, normal):
+            array.setflags(write=False)
+        prims[arcs] = _made(Arc, len(arcs), center=list(center), normal=list(normal), radius=r[arcs].tolist(),
+                            start_point=list(start), sweep=s[arcs].tolist())
+    for j, (ellipse, _) in others.items():
+        prims[j] = ellipse
+    return prims.tolist()
