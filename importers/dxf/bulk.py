@@ -28,13 +28,15 @@ _LINE, _ARC, _OTHER = 0, 1, 2  # piece kinds (_OTHER: an arc placed as an ellips
 
 
 class Group:
-    """Curves placed by one `emit_all` call: `place` = (matrix or None, scale), `tol` = chord tolerance."""
+    """Curves placed by one `emit_all` call: `place` = (matrix or None, scale), `tol` = chord
+    tolerance (mm), `where` = (file, block path) for their `Source`."""
 
-    __slots__ = ("place", "tol", "curves", "built")
+    __slots__ = ("place", "tol", "where", "curves", "built")
 
-    def __init__(self, place, tol: float):
+    def __init__(self, place, tol: float, where: tuple):
         self.place = place
         self.tol = tol
+        self.where = where
         self.curves: list = []
         self.built = False
 
@@ -52,6 +54,13 @@ class Group:
         finally:
             if collecting:
                 gc.enable()
+
+
+def one_by_one(curve):
+    """The primitive of one reader curve, built alone (the per-curve path the bulk build matches)."""
+    d = curve.__dict__
+    proto, (matrix, scale) = d["_proto"], d["_group"].place
+    return proto[4](proto[5], matrix, scale)
 
 
 class _Pieces:
@@ -271,19 +280,27 @@ def _placed(table, matrix, scale):
         nrm = nrm.copy()
         nrm[arc] = _unit_rows(nrm[arc])
         return kind, p * scale, q * scale, c * scale, nrm, r * scale, s, None
+    # each product in the shape the makers give it (a LINE's two points as one (2, 3) block, an
+    # arc's centre and start as vectors, its frame as matrix @ vector), stacked: numpy then
+    # computes every item as the per-curve call does, to the last bit
     a, t = matrix[:3, :3], matrix[:3, 3]
     kind = kind.copy()
-    p2, q2, c2 = p @ a.T + t, q @ a.T + t, c @ a.T + t
+    ends = np.matmul(np.stack([p, q], axis=1), a.T) + t
+    p2, q2 = ends[:, 0], ends[:, 1]
+    c2 = c.copy()
     nrm2, r2 = nrm.copy(), r.copy()
     axes = None
     ai = np.flatnonzero(arc)
     if len(ai):
         # Arc(...).transformed(matrix): the image of the arc's frame decides arc or ellipse
+        c2[ai] = np.matmul(c[ai][:, None, :], a.T)[:, 0] + t
+        p2[ai] = np.matmul(p[ai][:, None, :], a.T)[:, 0] + t
         normal = _unit_rows(nrm[ai])
         radius = r[ai][:, None]
         e1 = (p[ai] - c[ai]) / radius
         e2 = _cross_rows(normal, e1)
-        u_axis, v_axis = (radius * e1) @ a.T, (radius * e2) @ a.T
+        u_axis = np.matmul(a, (radius * e1)[:, :, None])[:, :, 0]
+        v_axis = np.matmul(a, (radius * e2)[:, :, None])[:, :, 0]
         nu = np.sqrt(u_axis[:, 0] ** 2 + u_axis[:, 1] ** 2 + u_axis[:, 2] ** 2)
         nv = np.sqrt(v_axis[:, 0] ** 2 + v_axis[:, 1] ** 2 + v_axis[:, 2] ** 2)
         uv = np.abs(np.einsum("ij,ij->i", u_axis, v_axis))

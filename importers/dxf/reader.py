@@ -18,7 +18,7 @@ from ..ir import Source
 from ..limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
 from . import entities as ent
 from .batch import PAPER, batch_entities
-from .bulk import Group
+from .bulk import Group, one_by_one
 from .scan import key_text
 from .tags import Tags, decode_escapes, load_tags, units_of
 
@@ -44,14 +44,13 @@ class _Curve(DrawingCurve):
             if not group.built:
                 group.build()
                 value = d.get("_primitive")
-                if value is not None:
-                    return value
-            proto, (matrix, scale) = d["_proto"], group.place
-            value = d["_primitive"] = proto[4](proto[5], matrix, scale)
+            if value is None:
+                value = d["_primitive"] = one_by_one(self)
         return value
 
     @primitive.setter
     def primitive(self, value):
+        self.__dict__["_group"].build()  # or the group's build would replace it
         self.__dict__["_primitive"] = value
 
     @property
@@ -63,15 +62,15 @@ class _Curve(DrawingCurve):
             if not group.built:
                 group.build()
                 value = d.get("_points")
-                if value is not None:
-                    return value
-            value = self.primitive.flatten(group.tol)
-            value.setflags(write=False)
-            d["_points"] = value
+            if value is None:
+                value = self.primitive.flatten(group.tol)
+                value.setflags(write=False)
+                d["_points"] = value
         return value
 
     @points_mm.setter
     def points_mm(self, value):
+        self.__dict__["_group"].build()
         self.__dict__["_points"] = value
 
     @property
@@ -80,7 +79,7 @@ class _Curve(DrawingCurve):
         value = d.get("_source")
         if value is None:
             kind, _, handle, pair = d["_proto"][:4]
-            file, path = d["_where"]
+            file, path = d["_group"].where
             if handle.__class__ is int:  # the bytes of a short handle (`scan.short_keys`)
                 handle = key_text(handle)
             value = d["_source"] = Source(file, d["layer"], kind, (handle.strip() or None) if handle else None,
@@ -555,9 +554,8 @@ class _Reader:
         curves = self.curves
         identity = matrix is self.base_matrix
         # shared by every curve placed here: how to build the primitive and the Source
-        group = Group((None if identity else matrix, self.scale), self.tol)
+        group = Group((None if identity else matrix, self.scale), self.tol, (self.file, path))
         group_append = group.curves.append
-        where = (self.file, path)
         layer_names = self.layer_names
         layer_of = self.layer
         new = _new
@@ -576,7 +574,6 @@ class _Reader:
                 cd["kind"] = kind
                 cd["_proto"] = proto
                 cd["_group"] = group
-                cd["_where"] = where
                 append(c)
                 group_append(c)
             elif kind == "INSERT":
