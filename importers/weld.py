@@ -128,8 +128,10 @@ def build_program(
 
     chains = _chains(drawn, join_tol_mm, drawing.file)
     paths = []
+    # the reader's flattening is the one asked for when it was made at this tolerance
+    flattened = drawing.chord_tol_mm == chord_tol_mm
     for number, chain in enumerate(chains, start=1):
-        path = _path(chain, chord_tol_mm, drawing.file)
+        path = _path(chain, chord_tol_mm, drawing.file, flattened)
         paths.append(path)
         first = chain[0][0]
         where = f"path {number} (starting with the {first.where()})"
@@ -361,7 +363,7 @@ def _orient(chain: list[tuple[_Drawn, bool]]) -> None:
     chain[:] = [(item, False if item.is_loop else rev) for item, rev in chain]
 
 
-def _path(chain: list[tuple[_Drawn, bool]], chord_tol_mm: float, file: str) -> Path:
+def _path(chain: list[tuple[_Drawn, bool]], chord_tol_mm: float, file: str, flattened: bool = False) -> Path:
     weld_positions = [k for k, (item, _) in enumerate(chain) if item.label.is_weld]
     segments = []
     for k, (item, rev) in enumerate(chain):
@@ -374,10 +376,12 @@ def _path(chain: list[tuple[_Drawn, bool]], chord_tol_mm: float, file: str) -> P
         else:
             kind = SegmentKind.ESCAPE
         primitive = item.curve.primitive
+        drawn_curve = item.curve
 
         def convert():
             curve = primitive.scaled(mm_to_m(1.0))
-            points = mm_to_m(np.asarray(primitive.flatten(chord_tol_mm), dtype=float))
+            flat = drawn_curve.points_mm if flattened else primitive.flatten(chord_tol_mm)
+            points = mm_to_m(np.asarray(flat, dtype=float))
             if not np.all(np.isfinite(points)):
                 raise ValueError("its flattening is not finite")
             return (curve.reversed(), points[::-1]) if rev else (curve, points)

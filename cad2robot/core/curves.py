@@ -17,6 +17,9 @@ _GL_X, _GL_W = np.polynomial.legendre.leggauss(8)
 _GL_X, _GL_W = (_GL_X + 1.0) / 2.0, _GL_W / 2.0
 
 
+_max_reduce = np.maximum.reduce  # NaN propagates, as in np.max
+
+
 def _vec(value) -> np.ndarray:
     array = np.asarray(value, dtype=float).reshape(3)
     array.setflags(write=False)
@@ -138,7 +141,8 @@ class Line(Curve):
         return self.p1
 
     def extent(self) -> float:
-        return float(max(np.max(np.abs(self.start)), np.max(np.abs(self.end))))
+        # the ufunc's own reduce: np.max's Python wrapper costs more than the work on 6 numbers
+        return float(_max_reduce(np.abs(np.concatenate((self.p0, self.p1)))))
 
     @property
     def length(self) -> float:
@@ -205,7 +209,7 @@ class Arc(Curve):
         return self.start_point
 
     def extent(self) -> float:
-        return float(np.max(np.abs(self.center)) + self.radius)
+        return float(_max_reduce(np.abs(self.center)) + self.radius)
 
     @property
     def length(self) -> float:

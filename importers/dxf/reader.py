@@ -714,4 +714,5 @@ def read_dxf(path, *, chord_tol_mm: float = 0.01, limits: ReaderLimits = DEFAULT
         layers=tuple(reader.layers),
         skipped=dict(reader.skipped),
         warnings=tuple(reader.warnings),
+        chord_tol_mm=float(chord_tol_mm),
     )
