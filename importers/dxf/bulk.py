@@ -56,6 +56,15 @@ class Group:
                 gc.enable()
 
 
+_ROW = np.dtype((np.void, 24))  # one (x, y, z) row of float64 as a single item
+
+
+def _put_rows(target: np.ndarray, rows, values: np.ndarray) -> None:
+    """target[rows] = values for (N, 3) float arrays, a row as one 24-byte item (several times
+    faster than numpy's two-dimensional fancy assignment)."""
+    target.view(_ROW).reshape(-1)[rows] = np.ascontiguousarray(values).view(_ROW).reshape(-1)
+
+
 def one_by_one(curve):
     """The primitive of one reader curve, built alone (the per-curve path the bulk build matches)."""
     d = curve.__dict__
@@ -91,7 +100,7 @@ class _Pieces:
         rank = np.arange(len(owner)) - np.repeat(run, np.diff(np.append(run, len(owner))))
         order = np.empty(len(owner), dtype=np.int64)
         order[(np.cumsum(count) - count)[owner] + rank] = np.arange(len(owner))
-        return owner[order], kind[order], p[order], q[order], c[order], nrm[order], r[order], s[order]
+        return tuple(np.take(column, order, axis=0) for column in (owner, kind, p, q, c, nrm, r, s))
 
 
 def _arc_rows(rows):
@@ -393,8 +402,8 @@ def _flatten_into(out, piece_start, skip, kind, p, q, c, nrm, r, s, chords):
     lines = np.flatnonzero(kind == _LINE)
     at = piece_start[lines]
     whole = skip[lines] == 0
-    out[at[whole]] = p[lines[whole]]
-    out[at + 1 - skip[lines]] = q[lines]
+    _put_rows(out, at[whole], np.take(p, lines[whole], axis=0))
+    _put_rows(out, at + 1 - skip[lines], np.take(q, lines, axis=0))
     arcs = np.flatnonzero(kind == _ARC)
     if not len(arcs):
         return
@@ -428,7 +437,7 @@ def _flatten_into(out, piece_start, skip, kind, p, q, c, nrm, r, s, chords):
             x *= radius[at][:, None]
             x += center[at, axis][:, None]
             points[:, :, axis] = x
-        out[rows] = points.reshape(-1, 3)
+        _put_rows(out, rows, points.reshape(-1, 3))
 
 
 def _made(cls, count: int, **fields) -> list:
@@ -445,13 +454,13 @@ def _piece_objects(kind, p, q, c, nrm, r, s, others) -> list:
     prims = np.empty(len(kind), dtype=object)
     lines = np.flatnonzero(kind == _LINE)
     if len(lines):
-        p0, p1 = p[lines], q[lines]
+        p0, p1 = np.take(p, lines, axis=0), np.take(q, lines, axis=0)
         p0.setflags(write=False)
         p1.setflags(write=False)
         prims[lines] = _made(Line, len(lines), p0=list(p0), p1=list(p1))
     arcs = np.flatnonzero(kind == _ARC)
     if len(arcs):
-        start, center, normal = p[arcs], c[arcs], nrm[arcs]
+        start, center, normal = (np.take(a, arcs, axis=0) for a in (p, c, nrm))
         for array in (start, center, normal):
             array.setflags(write=False)
         prims[arcs] = _made(Arc, len(arcs), center=list(center), normal=list(normal), radius=r[arcs].tolist(),
