@@ -52,8 +52,20 @@ class Group:
         except (ValueError, ArithmeticError):
             pass  # what is left unset is built one by one, which names the curve it fails on
         finally:
+            _to_old_generation()
             if collecting:
                 gc.enable()
+
+
+def _to_old_generation() -> None:
+    """Move what the collector tracks now into its oldest generation (gc.freeze, then unfreeze).
+
+    The primitives live as long as their drawing and make no cycles; left young, the next two
+    collections would walk all of them (a third of a second for a 50 MB drawing) to find nothing.
+    Skipped when the program froze objects itself (unfreezing would undo that)."""
+    if gc.get_freeze_count() == 0:
+        gc.freeze()
+        gc.unfreeze()
 
 
 _ROW = np.dtype((np.void, 24))  # one (x, y, z) row of float64 as a single item
