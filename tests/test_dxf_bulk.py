@@ -26,7 +26,7 @@ NORMALS = ((0.0, 0.0, 1.0), (0.0, 0.0, -1.0), (0.3, -0.2, 0.9), (1.0, 0.0, 0.0),
 BULGES = (0.0, 0.5, -0.5, 1.0, -1.0, 3.0, -2.5, 1e-9, -1e-9, 1e-11, 2e-13, -0.02)
 
 
-def _mix(w: DxfWriter, rng: random.Random, layer: str, count: int) -> None:
+def _mix(w: DxfWriter, rng: random.Random, layer: str, count: int, bulge_choices=BULGES) -> None:
     """`count` rounds of every kind the writer has, with the edge cases among them."""
     for k in range(count):
         x, y, z = rng.uniform(-500, 500), rng.uniform(-500, 500), rng.choice((0.0, rng.uniform(-50, 50)))
@@ -44,26 +44,26 @@ def _mix(w: DxfWriter, rng: random.Random, layer: str, count: int) -> None:
             if rng.random() < 0.2:
                 continue  # the next vertex repeats this one: a zero-length edge
             px, py = px + rng.uniform(-40, 40), py + rng.uniform(-40, 40)
-        bulges = [rng.choice(BULGES) for _ in points]
+        bulges = [rng.choice(bulge_choices) for _ in points]
         w.lwpolyline(layer, points, closed=rng.random() < 0.5, elevation=z, bulges=bulges,
                      normal=NORMALS[(k + 1) % len(NORMALS)] if k % 3 == 0 else (0.0, 0.0, 1.0))
         w.lwpolyline(layer, [(x, y)] * rng.randint(1, 3), closed=k % 2 == 0, elevation=z)  # one point
     w.spline(layer, 3, [(0, 0, 0), (10, 5, 0), (20, -5, 3), (30, 0, 0)], [0, 0, 0, 0, 1, 1, 1, 1])
 
 
-def _varied_writer_drawing(seed: int) -> str:
+def _varied_writer_drawing(seed: int, bulges=BULGES) -> str:
     rng = random.Random(seed)
     w = DxfWriter()
     w.block("PART", base=(5.0, -3.0, 1.0))
-    _mix(w, rng, "0", 6)  # layer 0 in a block takes the INSERT's layer
-    _mix(w, rng, "INNER", 2)
+    _mix(w, rng, "0", 6, bulges)  # layer 0 in a block takes the INSERT's layer
+    _mix(w, rng, "INNER", 2, bulges)
     w.end_block()
     w.block("NEST")
     w.insert("0", "PART", (100.0, 50.0, 0.0), scale=(0.5, 0.5, 0.5), rotation_deg=33.0)
     w.line("0", (0, 0, 0), (1, 1, 1))
     w.end_block()
-    _mix(w, rng, "PART", 30)
-    _mix(w, rng, "WELD 0 150.0 21.3 10 0", 10)
+    _mix(w, rng, "PART", 30, bulges)
+    _mix(w, rng, "WELD 0 150.0 21.3 10 0", 10, bulges)
     w.insert("A", "PART", (10.0, 20.0, 30.0))
     w.insert("A", "PART", (-40.0, 20.0, 0.0), scale=(2.0, 2.0, 2.0), rotation_deg=30.0)
     w.insert("B", "PART", (0.0, 0.0, 0.0), scale=(-1.0, 1.0, 1.0), rotation_deg=-115.0)  # mirrored
@@ -177,3 +177,57 @@ def test_a_tiny_bulge_arc_is_bitwise_the_per_curve_arc(tmp_path):
         arc = fast.primitive.pieces[0]
         assert arc.radius > 1e8 and arc.radius == reference.pieces[0].radius
         assert np.array_equal(fast.points_mm, reference.flatten(0.01))
+
+
+def _weld_drawing(seed: int) -> str:
+    """Seams apart from each other (no branches): lines, arcs, circles, bulged polylines, in model
+    space and in a block placed scaled and turned; the workpiece is the writer mix."""
+    rng = random.Random(seed)
+    w = DxfWriter()
+    weld = "WELD 0 150.0 21.3 10 0"
+
+    def seams(layer, count):
+        for k in range(count):
+            x, y = 300.0 * k, 200.0 * (k % 5)
+            w.line(layer, (x, y, 0.0), (x + rng.uniform(10, 90), y + rng.uniform(-50, 50), rng.uniform(-5, 5)))
+            w.arc(layer, (x, y + 1000.0, 0.0), rng.uniform(5, 80), rng.uniform(0, 360), rng.uniform(0, 360),
+                  normal=NORMALS[k % 3])
+            w.circle(layer, (x, y - 1000.0, 0.0), rng.uniform(2, 50))
+            w.lwpolyline(layer, [(x, y + 2000.0), (x + 40, y + 2010.0), (x + 70, y + 1990.0), (x + 90, y + 2030.0)],
+                         bulges=[rng.choice((0.0, 0.4, -0.7, 1.0)) for _ in range(4)], closed=k % 2 == 0)
+
+    w.block("SEAMS")
+    seams("0", 6)
+    w.end_block()
+    seams(weld, 30)
+    w.insert(weld, "SEAMS", (0.0, 9000.0, 0.0), scale=(1.5, 1.5, 1.5), rotation_deg=25.0)
+    _mix(w, rng, "PART", 10, (0.0, 0.5, -0.5, 1.0, -2.5, -0.02))
+    return w.text()
+
+
+def test_the_weld_program_is_the_same_with_the_readers_flattening_reused(tmp_path):
+    """build_program takes each curve's points_mm when the drawing was flattened at its own chord
+    tolerance, and scales lines to metres without the 4x4 product: the same bits either way."""
+    from importers.weld import build_program
+
+    path = tmp_path / "welds.dxf"
+    path.write_text(_weld_drawing(3), encoding="cp1252", newline="\n")
+    reused = build_program(read_dxf(path), chord_tol_mm=0.01)
+    again = build_program(dataclasses.replace(read_dxf(path), chord_tol_mm=None), chord_tol_mm=0.01)
+    segments = [s for p in reused.paths for s in p.segments]
+    assert len(segments) >= 140
+    assert len(segments) == sum(len(p.segments) for p in again.paths)
+    for a, b in zip(segments, (s for p in again.paths for s in p.segments)):
+        assert a.source == b.source and a.reversed == b.reversed
+        assert np.array_equal(a.points_m, b.points_m)
+        assert _fields_apart(a.curve, b.curve) == 0.0
+
+
+def test_line_scaled_has_the_bits_of_the_general_transform():
+    rng = np.random.default_rng(3)
+    values = np.concatenate([rng.normal(size=3000) * 10.0 ** rng.integers(-30, 30, 3000), [0.0, -0.0, 5e-324]])
+    for factor in (1e-3, 25.4, -1.0, 3.0):
+        for p, q in rng.choice(values, size=(500, 2, 3)):
+            line = Line(p, q)
+            fast, general = line.scaled(factor), Curve.scaled(line, factor)
+            assert fast.p0.tobytes() == general.p0.tobytes() and fast.p1.tobytes() == general.p1.tobytes()

@@ -173,6 +173,12 @@ class Line(Curve):
         matrix = np.asarray(matrix, dtype=float)
         return Line(_apply(matrix, self.p0), _apply(matrix, self.p1))
 
+    def scaled(self, factor: float) -> "Line":
+        # transformed(diag(k)) without the products by zero: p k, and + 0.0 as its translation
+        # adds (-0.0 becomes 0.0), so the same bits
+        factor = float(factor)
+        return Line(self.p0 * factor + 0.0, self.p1 * factor + 0.0)
+
 
 @dataclass(frozen=True, eq=False, slots=True)
 class Arc(Curve):
@@ -457,6 +463,9 @@ class Composite(Curve):
 
     def transformed(self, matrix) -> "Composite":
         return Composite(tuple(p.transformed(matrix) for p in self.pieces))
+
+    def scaled(self, factor: float) -> "Composite":
+        return Composite(tuple(p.scaled(factor) for p in self.pieces))
 
 
 
