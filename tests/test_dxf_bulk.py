@@ -85,7 +85,8 @@ def _tagged_drawing() -> str:
     entities += pairs(0, "ELLIPSE", 8, "0", 10, 3, 20, 4, 30, 0, 11, 20, 21, 5, 31, 0, 40, 0.4, 41, 0.5, 42, 4.0)
     entities += LINE((1, 2, 3), (4, 5, 6)) + ARC((0, 0, 0), 7, 300, 45) + ARC((1, 1, 0), 2, 90, 90)
     entities += lwpoly([(0, 0, 0.3), (5, 0, -1e-7), (5, 5, 0), (0, 5, 2.0)], closed=True)
-    entities += insert("BLK", (4, 5, 6), (1.5, 1.5, 1.5), 45, layer="INS") + insert("BLK", (0, 0, 0), (1, 3, 1), 10, layer="INS")
+    entities += insert("BLK", (4, 5, 6), (1.5, 1.5, 1.5), 45, layer="INS")
+    entities += insert("BLK", (0, 0, 0), (1, 3, 1), 10, layer="INS")  # non-uniform: ellipses
     blocks = block("BLK", polyline(0, [(0, 0, 0, 0.4, 0), (10, 0, 0, 0, 0), (10, 10, 0, -0.7, 0)])
                    + ARC((2, 2, 0), 3, 10, 350) + lwpoly([(0, 0, -0.2), (3, 1, 0), (6, 0, 0)])
                    + LINE((0, 0, 0), (0, 0, 0)), base=(1, 1, 0))

@@ -41,7 +41,7 @@ class Group:
         self.built = False
 
     def build(self) -> None:
-        """Give every curve of the group its `_primitive` and `_points` (what is already set stays)."""
+        """Give every curve of the group its `_primitive` and `_points`, once."""
         if self.built:
             return
         self.built = True
@@ -274,8 +274,8 @@ def _gather(curves):
                     r.append(radius)
                     sw.append(sweep)
         pieces.add(owner, kind, p, q, c, nrm, r, sw)
-    one_by_one = np.flatnonzero(code == _ONE_BY_ONE).tolist()
-    return (pieces.table(len(curves)) if pieces.parts else None), composite, one_by_one
+    alone = np.flatnonzero(code == _ONE_BY_ONE).tolist()
+    return (pieces.table(len(curves)) if pieces.parts else None), composite, alone
 
 
 def _unit_rows(v: np.ndarray) -> np.ndarray:
@@ -345,10 +345,10 @@ def _arc_counts(r, s, tol):
 
 
 def build_group(curves, place, tol: float) -> None:
-    table, composite, one_by_one = _gather(curves)
+    table, composite, alone = _gather(curves)
     if table is not None:
         _build_pieces(curves, table, composite, place, tol)
-    for k in one_by_one:  # kinds the table does not take: the per-curve path, as it is
+    for k in alone:  # kinds the table does not take: the per-curve path, as it is
         curves[k].points_mm  # noqa: B018 - builds primitive and flattening
 
 
