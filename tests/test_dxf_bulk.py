@@ -10,7 +10,9 @@ large, full circles, arcs across 0 degrees, zero-length and one-point entities.
 from __future__ import annotations
 
 import dataclasses
+import gc
 import random
+import weakref
 
 import numpy as np
 import pytest
@@ -123,9 +125,10 @@ def _compare(path) -> dict:
     # laziness: reading built nothing, and one curve's access builds its whole group
     assert not any("_primitive" in c.__dict__ or "_points" in c.__dict__ for c in bulk_drawing.curves)
     first = bulk_drawing.curves[0]
+    placed_with_it = list(first.__dict__["_group"].curves)
     first.points_mm  # noqa: B018
-    group = first.__dict__["_group"]
-    assert all("_primitive" in c.__dict__ and "_points" in c.__dict__ for c in group.curves)
+    assert len(placed_with_it) > 1
+    assert all("_primitive" in c.__dict__ and "_points" in c.__dict__ for c in placed_with_it)
     kinds: dict[str, int] = {}
     for fast, slow in zip(bulk_drawing.curves, alone.curves, strict=True):
         reference = bulk.one_by_one(slow)
@@ -232,3 +235,21 @@ def test_line_scaled_has_the_bits_of_the_general_transform():
             line = Line(p, q)
             fast, general = line.scaled(factor), Curve.scaled(line, factor)
             assert fast.p0.tobytes() == general.p0.tobytes() and fast.p1.tobytes() == general.p1.tobytes()
+
+
+def test_a_built_drawing_is_freed_when_dropped(tmp_path):
+    """No reference cycle is left once the curves are built: the drawing goes without the collector."""
+    path = tmp_path / "varied.dxf"
+    path.write_text(_varied_writer_drawing(4), encoding="cp1252", newline="\n")
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        drawing = read_dxf(path)
+        for curve in drawing.curves:
+            curve.points_mm  # noqa: B018
+        refs = [weakref.ref(drawing.curves[0]), weakref.ref(drawing.curves[-1])]
+        del drawing, curve
+        assert [ref() for ref in refs] == [None, None]
+    finally:
+        if collecting:
+            gc.enable()

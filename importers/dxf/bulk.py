@@ -52,6 +52,9 @@ class Group:
         except (ValueError, ArithmeticError):
             pass  # what is left unset is built one by one, which names the curve it fails on
         finally:
+            # the group and its curves refer to each other until now: a built drawing has no
+            # cycle, and is freed as soon as it is dropped, as the reader promises
+            self.curves = None
             _to_old_generation()
             if collecting:
                 gc.enable()

@@ -542,7 +542,10 @@ class _Reader:
                                      hint=raise_hint("max_entities", limits) + ", or explode the nested blocks")
             return entities, placements, depth
 
-        entities, _, _ = count(top, ())
+        try:
+            entities, _, _ = count(top, ())
+        finally:
+            count = None  # the recursive closure refers to itself: no cycle may keep the reader alive
         if entities > limits.max_entities:
             raise self.error(f"the drawing has more than {limits.max_entities} entities",
                              top[min(limits.max_entities, len(top) - 1)][3],
