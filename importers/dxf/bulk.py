@@ -213,7 +213,8 @@ def _gather(curves):
     composite = (code == _BATCH_LW) | (code == _MAKE_PATH)
     in_batch = np.flatnonzero(code <= _BATCH_LW)
     if len(in_batch):
-        chosen = list(map(datas.__getitem__, in_batch.tolist()))  # (table, row) pairs
+        # (table, row) pairs
+        chosen = datas if len(in_batch) == len(datas) else list(map(datas.__getitem__, in_batch.tolist()))
         tables = list(map(itemgetter(0), chosen))
         table_id = np.fromiter(map(id, tables), dtype=np.int64, count=len(chosen))
         row = np.fromiter(map(itemgetter(1), chosen), dtype=np.int64, count=len(chosen))
@@ -391,20 +392,19 @@ def _build_pieces(curves, table, composite, place, tol):
     owners = owner[first_piece]
     piece_at = np.flatnonzero(first_piece)
     point_of = piece_start[:-1][first_piece]
-    dicts = list(map(vars, map(curves.__getitem__, owners.tolist())))
+    # owners is every curve of the group, in order, unless some kind went one by one
+    placed = curves if len(owners) == len(curves) else list(map(curves.__getitem__, owners.tolist()))
+    dicts = list(map(vars, placed))
     parts = list(map(out.__getitem__, map(slice, point_of.tolist(), point_of[1:].tolist() + [total])))
     whole = composite[owners]
-    single = np.empty(len(owners), dtype=object)
-    single[:] = None
-    single[~whole] = list(map(prims.__getitem__, piece_at[~whole].tolist()))
-    primitives = single.tolist()
+    primitives = np.empty(len(owners), dtype=object)
+    primitives[~whole] = list(map(prims.__getitem__, piece_at[~whole].tolist()))
     if whole.any():
         at = np.flatnonzero(whole)
         ends = np.append(piece_at[1:], len(owner))
-        made = _made(Composite, len(at), pieces=map(tuple, map(prims.__getitem__, map(
+        primitives[at] = _made(Composite, len(at), pieces=map(tuple, map(prims.__getitem__, map(
             slice, piece_at[at].tolist(), ends[at].tolist()))))
-        for m, prim in zip(at.tolist(), made):
-            primitives[m] = prim
+    primitives = primitives.tolist()
     deque(map(dict.__setitem__, dicts, repeat("_primitive"), primitives), 0)
     deque(map(dict.__setitem__, dicts, repeat("_points"), parts), 0)
 

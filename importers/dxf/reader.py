@@ -36,6 +36,10 @@ class _Curve(DrawingCurve):
     """
 
     @property
+    def kind(self):
+        return self.__dict__["_proto"][0]  # not a key of its own: four keys, and the two built ones, fit a small dict
+
+    @property
     def primitive(self):
         d = self.__dict__
         value = d.get("_primitive")
@@ -574,7 +578,6 @@ class _Reader:
                 c = new(cls)
                 cd = c.__dict__
                 cd["layer"] = layer
-                cd["kind"] = kind
                 cd["_proto"] = proto
                 cd["_group"] = group
                 append(c)
