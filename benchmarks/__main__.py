@@ -42,7 +42,7 @@ class Config:
     ik_poses: int = 100_000
     plan_seams: int = 1000
     compile_seams: tuple = (10, 100, 1000, 10000)
-    batch_drawings: int = 8
+    batch_drawings: int = 20  # as the catalogue of the batch tests (issue 14: 20 drawings)
     batch_seams: int = 100
 
 

@@ -292,6 +292,9 @@ def run(args) -> int:
                 continue
         todo.append(job)
 
+    # the biggest drawings first, so that no worker starts a long job when the others are done
+    # (results still come back by index, and the outputs are written in input order)
+    todo.sort(key=lambda job: (-len(job.drawing), job.index))
     progress = Progress(title="compiling")
     total = len(args.inputs)
     progress(len(results), total, "")
