@@ -9,50 +9,13 @@ import functools
 import math
 from dataclasses import dataclass
 
-import contextlib
-import importlib
-import sys
-import types
-
 import numpy as np
 
-
-class _LazyPyplot(types.ModuleType):
-    """Stands in for matplotlib.pyplot in toppra's modules: imports the real one on first use."""
-
-    def __getattr__(self, name):
-        return getattr(importlib.import_module("matplotlib.pyplot"), name)
-
-
-@contextlib.contextmanager
-def _toppra_without_pyplot():
-    """toppra imports matplotlib.pyplot at its top for its plotting helpers only, which the
-    planner never calls; that import is 0.4-0.5 s of every process start (`python -X importtime
-    -c "import toppra"`): every CLI command and every batch worker. While toppra is imported,
-    `matplotlib.pyplot` is a stand-in that imports the real module on first use; afterwards
-    sys.modules is as before, so a later `import matplotlib` works as usual. Nothing changes
-    when matplotlib is loaded already."""
-    if "matplotlib" in sys.modules:
-        yield
-        return
-    package, pyplot = types.ModuleType("matplotlib"), _LazyPyplot("matplotlib.pyplot")
-    package.__path__ = []  # a package, so that `import matplotlib.pyplot` resolves the stand-in
-    package.pyplot = pyplot
-    sys.modules["matplotlib"], sys.modules["matplotlib.pyplot"] = package, pyplot
-    try:
-        yield
-    finally:
-        for name in ("matplotlib.pyplot", "matplotlib"):
-            if sys.modules.get(name) in (package, pyplot):
-                del sys.modules[name]
-
-
-with _toppra_without_pyplot():
-    import toppra
-    import toppra.algorithm
-    import toppra.constraint
-    import toppra.parametrizer
-    import toppra.solverwrapper
+import toppra
+import toppra.algorithm
+import toppra.constraint
+import toppra.parametrizer
+import toppra.solverwrapper
 
 toppra.setup_logging("WARNING")
 

@@ -72,34 +72,3 @@ def test_joint_move_evaluates_exactly_what_toppra_gives(waypoints):
     np.testing.assert_array_equal(q, move.trajectory(t))
     np.testing.assert_array_equal(qd, move.trajectory(t, 1))
     np.testing.assert_array_equal(qdd, move.trajectory(t, 2))
-
-
-def test_toppra_is_imported_without_pyplot_and_its_plots_still_import_it_on_use():
-    """compiler.timing keeps matplotlib.pyplot out of the process start (toppra imports it for its plotting
-    helpers only); toppra still times a move, a later matplotlib import is the real one, and toppra's own
-    `plt` reaches it."""
-    import subprocess
-    import sys
-    import textwrap
-
-    script = textwrap.dedent("""
-        import sys
-        import numpy as np
-        import compiler.timing as timing
-        import toppra
-        import toppra.algorithm.algorithm as algorithm
-        assert "matplotlib" not in sys.modules and "matplotlib.pyplot" not in sys.modules
-        path = toppra.SplineInterpolator([0.0, 1.0], np.array([[0.0, 0.0], [0.5, -0.2]]))
-        vel = toppra.constraint.JointVelocityConstraint(np.array([[-1.0, 1.0], [-1.0, 1.0]]))
-        traj = toppra.algorithm.TOPPRA([vel], path, gridpoints=np.linspace(0, 1, 21)).compute_trajectory()
-        assert traj is not None and 0.4 < traj.duration < 5.0, traj
-        assert "matplotlib" not in sys.modules
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-        assert hasattr(matplotlib, "__version__") and plt.figure is algorithm.plt.figure
-        print("ok")
-    """)
-    out = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
-                         cwd=str(__import__("pathlib").Path(__file__).resolve().parents[1]))
-    assert out.returncode == 0 and out.stdout.strip() == "ok", out.stderr[-2000:]
