@@ -6,16 +6,49 @@ SI units. A linear run's path parameter is the TCP arc length s; joint moves are
 from __future__ import annotations
 
 import functools
+import importlib
 import math
+import sys
+import types
 from dataclasses import dataclass
 
 import numpy as np
 
-import toppra
-import toppra.algorithm
-import toppra.constraint
-import toppra.parametrizer
-import toppra.solverwrapper
+
+class _PyplotOnDemand(types.ModuleType):
+    """What toppra's modules get for `matplotlib.pyplot`: the real module, imported on first use.
+
+    toppra imports pyplot at the top of two modules only to draw plots on request, which the
+    planner never makes; importing it costs about 0.6 s of CPU, a tenth of a 100-seam compile."""
+
+    def __getattr__(self, name):
+        return getattr(importlib.import_module("matplotlib.pyplot"), name)
+
+
+def _import_toppra():
+    """Import toppra with stand-ins for matplotlib and its pyplot, taken out of `sys.modules` again
+    right after, so that anyone else importing matplotlib gets the real package."""
+    if "matplotlib" in sys.modules:  # imported already: nothing to save
+        importlib.import_module("toppra")
+        return
+    package, pyplot = types.ModuleType("matplotlib"), _PyplotOnDemand("matplotlib.pyplot")
+    package.pyplot = pyplot
+    sys.modules["matplotlib"], sys.modules["matplotlib.pyplot"] = package, pyplot
+    try:
+        importlib.import_module("toppra")
+    finally:
+        for name, stand_in in (("matplotlib.pyplot", pyplot), ("matplotlib", package)):
+            if sys.modules.get(name) is stand_in:
+                del sys.modules[name]
+
+
+_import_toppra()
+
+import toppra  # noqa: E402  (imported above already; these bind the names)
+import toppra.algorithm  # noqa: E402
+import toppra.constraint  # noqa: E402
+import toppra.parametrizer  # noqa: E402
+import toppra.solverwrapper  # noqa: E402
 
 toppra.setup_logging("WARNING")
 

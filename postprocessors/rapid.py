@@ -263,20 +263,36 @@ class RapidEmitter(Emitter):
         return text.fixed(value, decimals)
 
     def pose_text(self, pose: np.ndarray) -> str:
-        pose = np.asarray(pose, dtype=float)
-        xyz = ",".join(self.num(v, 3) for v in m_to_mm(pose[:3, 3]))
-        quat = ",".join(self.num(v, 7) for v in quaternion(pose[:3, :3]))
-        return f"[[{xyz}],[{quat}]]"
+        return self.poses_text(np.asarray(pose, dtype=float)[None])[0]
+
+    def poses_text(self, poses: np.ndarray) -> list[str]:
+        """`pose_text` of poses (N, 4, 4): one quaternion call for all (the same bits as one by one)."""
+        poses = np.asarray(poses, dtype=float)
+        xyz, quat = m_to_mm(poses[:, :3, 3]), quaternion(poses[:, :3, :3]).reshape(-1, 4)
+        num = self.num
+        return [f"[[{','.join(num(v, 3) for v in p)}],[{','.join(num(v, 7) for v in r)}]]" for p, r in zip(xyz, quat)]
 
     def confdata(self, target: Target) -> tuple[int, int, int, int]:
+        return self.confdatas([target])[0]
+
+    def confdatas(self, targets) -> list[tuple[int, int, int, int]]:
+        """`confdata` of many targets, from one call for all."""
         from compiler.confdata import abb_confdata
 
-        return tuple(int(v) for v in abb_confdata(self.robot, np.asarray(target.q, dtype=float)))
+        q = np.array([np.asarray(t.q, dtype=float) for t in targets]).reshape(-1, 6)
+        return [tuple(int(v) for v in row) for row in abb_confdata(self.robot, q)] if len(q) else []
 
     def robtarget(self, target: Target) -> str:
-        pose = self.pose_text(target.pose)
-        conf = ",".join(str(v) for v in self.confdata(target))
-        return f"[{pose[1:-1]},[{conf}],[{','.join([NO_AXIS] * 6)}]]"
+        return self.robtargets([target])[0]
+
+    def robtargets(self, targets) -> list[str]:
+        """`robtarget` text of many targets (their poses and confdata worked out together)."""
+        if not targets:
+            return []
+        poses = self.poses_text(np.array([np.asarray(t.pose, dtype=float) for t in targets]))
+        axes = ",".join([NO_AXIS] * 6)
+        return [f"[{pose[1:-1]},[{','.join(str(v) for v in conf)}],[{axes}]]"
+                for pose, conf in zip(poses, self.confdatas(targets))]
 
     def jointtarget(self, target: Target) -> str:
         joints = ",".join(self.num(v, 4) for v in self.joints_deg(target))
@@ -427,11 +443,12 @@ class RapidEmitter(Emitter):
             self.decl_comment("work object: the drawing origin in the robot base frame, mm"),
             f"{INDENT}PERS wobjdata {self.wobj_name}:=[FALSE,TRUE,\"\",{wobj_pose},[[0,0,0],[1,0,0,0]]];",
         ]
+        cartesian = iter(self.robtargets([point.target for point in self.points if not point.joint]))
         for point in self.points:
             if point.joint:
                 lines.append(f"{INDENT}CONST jointtarget {point.name}:={self.jointtarget(point.target)};")
             else:
-                lines.append(f"{INDENT}CONST robtarget {point.name}:={self.robtarget(point.target)};")
+                lines.append(f"{INDENT}CONST robtarget {point.name}:={next(cartesian)};")
         for key, name in self.speeds.items():
             # v_ori 500 deg/s, v_leax 5000 mm/s, v_reax 1000 deg/s: the values of the predefined speeddata
             # (RAPID Data types, "speeddata"; the [v,500,5000,1000] pattern of RoboDK's ABB post and user modules)
