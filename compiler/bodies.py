@@ -7,6 +7,7 @@ and where the nozzle may touch the work.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -191,14 +192,43 @@ def build_scene(cell, program) -> CollisionScene | None:
                           np.array([b.frame != 0 for b in bodies]), cutoff)
 
 
+class PairNames(Sequence):
+    """Per sample, the name of the closest pair ("torch neck / layer WEB", "torch neck / upper arm"; ""
+    where none is named), made when read: most samples' names are never read (a failure or a report
+    row names one sample), and making them all cost more than measuring the clearances."""
+
+    def __init__(self, body: np.ndarray, other: np.ndarray, body_names, obstacle_names):
+        # other[i] >= 0: obstacle other[i]; -1: no pair; <= -2: body -other[i] - 2 (a self pair)
+        self._body, self._other = body, other
+        self._body_names, self._obstacle_names = tuple(body_names), tuple(obstacle_names)
+
+    def __len__(self) -> int:
+        return len(self._body)
+
+    def __getitem__(self, index):
+        if isinstance(index, slice):
+            return PairNames(self._body[index], self._other[index], self._body_names, self._obstacle_names)
+        other = int(self._other[index])
+        if other == -1:
+            return ""
+        second = self._obstacle_names[other] if other >= 0 else self._body_names[-other - 2]
+        return f"{self._body_names[int(self._body[index])]} / {second}"
+
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Sequence) and len(self) == len(other) and all(a == b for a, b in zip(self, other))
+
+    def __repr__(self) -> str:
+        return f"PairNames({list(self)!r})"
+
+
 @dataclass(frozen=True, eq=False)
 class Clearances:
     """Per sample: the torch's and the links' smallest clearance (m, negative = penetration) and the pair."""
 
     torch: np.ndarray  # (N,) torch bodies vs workpiece and fixtures
-    torch_pair: tuple[str, ...]  # (N,) "torch neck / layer WEB"
+    torch_pair: PairNames  # (N,) "torch neck / layer WEB"
     links: np.ndarray  # (N,) links vs workpiece and fixtures, and every self-collision pair
-    links_pair: tuple[str, ...]
+    links_pair: PairNames
 
     def margin(self, settings) -> np.ndarray:
         """(N,) m: the smaller of the two clearances less its threshold (`torch_clearance_mm`,
@@ -261,28 +291,26 @@ def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequ
             found = scene.world.sequence_clearance(a, b, scene.radius, threshold=sequence, runs=runs)
         d, which = found.distance.copy(), found.obstacle.copy()
         d[exempt], which[exempt] = np.inf, -1
-    names = scene.names
-    body_names = [x.name for x in scene.bodies]
+    rows = np.arange(n)
 
     def nearest(mask: np.ndarray):
         part = np.where(mask[None, :], d, np.inf)
         k = np.argmin(part, axis=1)
-        value = part[np.arange(n), k]
-        pair = tuple("" if which[i, kk] < 0 else f"{body_names[kk]} / {names[which[i, kk]]}"
-                     for i, kk in enumerate(k))
-        return value, pair
+        return part[rows, k], k, which[rows, k]
 
-    torch, torch_pair = nearest(scene.torch)
-    links, links_pair = nearest(~scene.torch & scene.moving)
+    torch, torch_body, torch_other = nearest(scene.torch)
+    links, links_body, links_other = nearest(~scene.torch & scene.moving)
     if len(scene.pairs):
         i, j = scene.pairs[:, 0], scene.pairs[:, 1]
         self_d = capsule_pairs_clearance(a[:, i], b[:, i], scene.radius[i][None, :],
                                          a[:, j], b[:, j], scene.radius[j][None, :]).distance
         k = np.argmin(self_d, axis=1)
-        closest = self_d[np.arange(n), k]
+        closest = self_d[rows, k]
         closer = closest < links
         if closer.any():
             links = np.where(closer, closest, links)
-            links_pair = tuple(f"{body_names[i[kk]]} / {body_names[j[kk]]}" if c else p
-                               for kk, c, p in zip(k, closer, links_pair))
-    return Clearances(np.minimum(torch, scene.cutoff), torch_pair, np.minimum(links, scene.cutoff), links_pair)
+            links_body = np.where(closer, i[k], links_body)
+            links_other = np.where(closer, -j[k] - 2, links_other)
+    body_names = [x.name for x in scene.bodies]
+    return Clearances(np.minimum(torch, scene.cutoff), PairNames(torch_body, torch_other, body_names, scene.names),
+                      np.minimum(links, scene.cutoff), PairNames(links_body, links_other, body_names, scene.names))

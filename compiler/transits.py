@@ -68,8 +68,13 @@ def _measure(cell, scene, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     body_frames = np.array([body.frame for body in scene.bodies])
     ends = np.concatenate([a, b], axis=1)  # (M, 2B, 3)
     moved_by = np.concatenate([body_frames, body_frames])[None, :] >= np.arange(1, 7)[:, None]  # (6, 2B)
-    reach = np.linalg.norm(ends[:, None, :, :] - origins[:, :, None, :], axis=3)  # (M, 6, 2B)
-    return margin, np.where(moved_by[None], reach, 0.0).max(axis=2)
+    reach = np.zeros((len(q), 6))
+    for j in range(6):  # the farthest end point joint j moves; sqrt of the largest square = the largest norm
+        if moved_by[j].any():
+            d = ends[:, moved_by[j]] - origins[:, j, None, :]
+            d *= d
+            reach[:, j] = np.sqrt((d[..., 0] + d[..., 1] + d[..., 2]).max(axis=1))
+    return margin, reach
 
 
 def _travel(q_a, q_b, reach_a, reach_b) -> np.ndarray:

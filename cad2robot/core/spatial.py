@@ -20,6 +20,14 @@ GIMBAL_COS = 1e-9
 # --------------------------------------------------------------------------- axis rotations
 
 
+def distances(a, b) -> np.ndarray:
+    """|b - a| of 3-vectors along the last axis: the bits np.linalg.norm(b - a, axis=-1) gives (the
+    squares summed in the same order), in a third of its time, as the collision bounds need it."""
+    d = np.subtract(b, a, dtype=float)
+    d *= d
+    return np.sqrt(d[..., 0] + d[..., 1] + d[..., 2])
+
+
 def _axis_rotation(angle, i: int, j: int, k: int) -> np.ndarray:
     """Turn about axis i, (i, j, k) a cyclic order of (x, y, z): scalar -> (3, 3), (...) -> (..., 3, 3)."""
     angle = np.asarray(angle, dtype=float)

@@ -10,6 +10,7 @@ from typing import Sequence
 
 import numpy as np
 
+from cad2robot.core.spatial import distances
 from compiler.collision import kernels as K
 from compiler.collision.bvh import Segments, TriangleTree
 from compiler.collision.shapes import BoxObstacle, Capsule, CylinderObstacle, MeshObstacle, Obstacle
@@ -96,9 +97,7 @@ def capsule_travel(a0, b0, a1, b1) -> np.ndarray:
 
     A point (1 - t) a + t b moves by (1 - t) da + t db, never more than the larger end move.
     """
-    da = np.linalg.norm(np.asarray(a1, dtype=float) - np.asarray(a0, dtype=float), axis=-1)
-    db = np.linalg.norm(np.asarray(b1, dtype=float) - np.asarray(b0, dtype=float), axis=-1)
-    return np.maximum(da, db)
+    return np.maximum(distances(a0, a1), distances(b0, b1))
 
 
 def max_step_for(clearance, threshold) -> np.ndarray:
