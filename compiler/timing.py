@@ -47,6 +47,7 @@ _import_toppra()
 import toppra  # noqa: E402  (imported above already; these bind the names)
 import toppra.algorithm  # noqa: E402
 import toppra.constraint  # noqa: E402
+import toppra.interpolator  # noqa: E402
 import toppra.parametrizer  # noqa: E402
 import toppra.solverwrapper  # noqa: E402
 
@@ -206,6 +207,48 @@ def _constraints(velocity_limits: tuple, acceleration_limits: tuple) -> list:
     ]
 
 
+class JointLine(toppra.interpolator.AbstractGeometricPath):
+    """The straight joint-space path of a two-waypoint move, as toppra's `SplineInterpolator` gives it.
+
+    scipy's not-a-knot `CubicSpline` through two points is the line y0 + slope s (slope = (y1 - y0) /
+    (s1 - s0)); its polynomial c3 + c2 x + c1 x^2 + c0 x^3 (c0 = c1 = 0) and its derivatives are
+    evaluated here term by term in scipy's order, so every value has the same bits (tests/test_timing.py
+    compares them), without building three splines per joint move (a third of a move's timing cost)."""
+
+    def __init__(self, ss_waypoints, waypoints):
+        self.ss_waypoints = np.array(ss_waypoints, dtype=float)
+        self._q_waypoints = np.array(waypoints, dtype=float)
+        y0, y1 = self._q_waypoints
+        zero = np.zeros_like(y0)
+        c = (zero, zero, (y1 - y0) / (self.ss_waypoints[1] - self.ss_waypoints[0]), y0)
+        # the coefficients of the spline and of its derivatives (scipy multiplies them by 3, 2, 1, ...)
+        self._coefficients = (c, (c[0] * 3.0, c[1] * 2.0, c[2] * 1.0), (c[0] * 3.0 * 2.0, c[1] * 2.0 * 1.0))
+
+    def __call__(self, path_positions, order=0):
+        if order not in (0, 1, 2):
+            raise ValueError(f"Invalid order {order}")
+        coefficients = self._coefficients[order]
+        x = (np.asarray(path_positions, dtype=float) - self.ss_waypoints[0])[..., None]
+        value, power = 0.0, 1.0
+        for k in range(len(coefficients)):
+            value = value + coefficients[-1 - k] * power
+            if k < len(coefficients) - 1:
+                power = power * x
+        return np.broadcast_to(value, x.shape[:-1] + (len(self._q_waypoints[0]),)).copy()
+
+    @property
+    def dof(self) -> int:
+        return len(self._q_waypoints[0])
+
+    @property
+    def path_interval(self) -> np.ndarray:
+        return np.array([self.ss_waypoints[0], self.ss_waypoints[-1]])
+
+    @property
+    def waypoints(self):
+        return self.ss_waypoints, self._q_waypoints
+
+
 def toppra_move(waypoints, velocity_limits, acceleration_limits, *, gridpoints: int = 11) -> JointMove:
     """Time-optimal rest-to-rest timing of the joint path through `waypoints` (K, 6), K >= 2.
 
@@ -225,7 +268,7 @@ def toppra_move(waypoints, velocity_limits, acceleration_limits, *, gridpoints: 
     if len(way) < 2:
         return JointMove(None, way[0], 0.0, 0.0)
     ss = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(way, axis=0), axis=1))])
-    path = toppra.SplineInterpolator(ss, way)
+    path = JointLine(ss, way) if len(way) == 2 else toppra.SplineInterpolator(ss, way)
     vlim = np.asarray(velocity_limits, dtype=float)
     alim = np.asarray(acceleration_limits, dtype=float)
     constraints = _constraints(tuple(vlim), tuple(alim))

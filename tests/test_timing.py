@@ -72,3 +72,47 @@ def test_joint_move_evaluates_exactly_what_toppra_gives(waypoints):
     np.testing.assert_array_equal(q, move.trajectory(t))
     np.testing.assert_array_equal(qd, move.trajectory(t, 1))
     np.testing.assert_array_equal(qdd, move.trajectory(t, 2))
+
+
+def test_joint_line_gives_the_bits_of_toppras_spline_through_two_waypoints():
+    """The two-waypoint path toppra_move builds itself (JointLine) against toppra's own SplineInterpolator:
+    every value and derivative at grid points, in between, beyond the ends and at a scalar, bit for bit."""
+    import toppra
+
+    from compiler.timing import JointLine
+
+    rng = np.random.default_rng(11)
+    for trial in range(300):
+        a = rng.normal(size=6) * rng.choice([1e-6, 1.0, 3.0])
+        b = a + rng.normal(size=6) * rng.choice([1e-7, 0.1, 2.0])
+        if trial % 5 == 0:
+            b = a.copy()
+            b[trial % 6] += 1e-9  # a tiny move of one axis: the others' slopes are exactly zero
+        length = float(np.linalg.norm(b - a))
+        ss, way = np.array([0.0, length]), np.stack([a, b])
+        mine, theirs = JointLine(ss, way), toppra.SplineInterpolator(ss, way)
+        s = np.concatenate([np.linspace(0.0, length, 11), rng.uniform(-0.1 * length, 1.1 * length, 7)])
+        for order in (0, 1, 2):
+            got, want = mine(s, order), theirs(s, order)
+            assert got.shape == want.shape
+            assert np.array_equal(got, want) and np.array_equal(np.signbit(got), np.signbit(want))
+            assert np.array_equal(mine(s[4], order), theirs(s[4], order))
+        assert mine.dof == theirs.dof == 6
+        assert np.array_equal(mine.path_interval, theirs.path_interval)
+
+
+def test_toppra_is_imported_without_matplotlib_and_still_finds_pyplot_on_use():
+    """compiler.timing keeps matplotlib out of a compile (toppra imports pyplot only to plot); the
+    stand-ins leave sys.modules, and toppra's plt is the real pyplot once used."""
+    import subprocess
+    import sys
+
+    code = ("import sys, compiler.planner; assert 'matplotlib' not in sys.modules, 'matplotlib imported'; "
+            "import toppra.parametrizer as p; import matplotlib.pyplot as plt; "
+            "assert p.plt.plot is plt.plot; assert sys.modules['matplotlib'].__file__; print('ok')")
+    try:
+        import matplotlib  # noqa: F401  (toppra needs it installed; the check is that it is not imported)
+    except ImportError:
+        pytest.skip("matplotlib is not installed")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr
