@@ -16,9 +16,16 @@ TRAJECTORY_BLOCK = 8192  # time steps per block: the whole trajectory is tens of
 def limit_ratio(values: np.ndarray, limits: np.ndarray) -> np.ndarray:
     """Per time step: the largest |value| / limit over the axes, in cache-sized blocks."""
     ratio = np.empty(len(values))
+    scratch = np.empty(min(len(values), TRAJECTORY_BLOCK))
     inverse = 1.0 / limits
     for a in range(0, len(values), TRAJECTORY_BLOCK):
-        ratio[a : a + TRAJECTORY_BLOCK] = (np.abs(values[a : a + TRAJECTORY_BLOCK]) * inverse).max(axis=1)
+        block, out = values[a : a + TRAJECTORY_BLOCK], ratio[a : a + TRAJECTORY_BLOCK]
+        part = scratch[: len(block)]
+        # axis by axis into the block's row of ratios: a max over 6 columns is slow as a reduction
+        np.multiply(np.abs(block[:, 0]), inverse[0], out=out)
+        for axis in range(1, values.shape[1]):
+            np.multiply(np.abs(block[:, axis], out=part), inverse[axis], out=part)
+            np.maximum(out, part, out=out)
     return ratio
 
 
