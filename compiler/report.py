@@ -192,28 +192,36 @@ def _path_rows(pm, solution, columns, piece_time):
     for j, pc in enumerate(pm.pieces):
         key = pc.segment_index if pc.segment_index is not None else pc.role.value
         groups.setdefault(key, []).append(j)
-    for key in sorted(groups, key=lambda k: groups[k][0]):
+    keys = sorted(groups, key=lambda k: groups[k][0])
+    rows = []  # per row: its pieces and its samples (in order)
+    for key in keys:
         js = groups[key]
         mask = np.zeros(len(pm.owner), dtype=bool)  # the samples of pieces js (np.isin, without its sort)
         for j in js:
             mask[pm.piece_samples(j)] = True
+        rows.append((js, np.flatnonzero(mask)))
+    # every column's value (and worst sample) of every row at once
+    by_column = {}
+    if solution is not None:
+        # columns of checks that did not run (collision with no scene) are left out
+        ran = [c for c in columns if c.name in solution.values]
+        by_column = _columns_of_rows(ran, [flown[c.name] for c in ran], [idx for _, idx in rows])
+    for r, (js, idx) in enumerate(rows):
         pc0 = pm.pieces[js[0]]
         seg = pm.path.segments[pc0.segment_index] if pc0.segment_index is not None else None
         length = sum(pm.pieces[j].length for j in js if pm.pieces[j].kind != "reorient")
         # no configuration at all: every column null (nothing was measured)
         values = {} if solution is not None else {c.report_key: None for c in columns}
         for c in columns if solution is not None else ():
-            if c.name not in solution.values:
-                continue  # a check that did not run (collision with no scene)
-            part = flown[c.name][mask]
-            if np.isnan(part).all():
+            if c.name not in by_column:
+                continue
+            value, worst = by_column[c.name][r]
+            if value is None:
                 values[c.report_key] = None  # nothing reached: no value (a failed plan's unreachable segment)
                 continue
-            value = c.reduce(part[~np.isnan(part)])
             values[c.report_key] = round(value, c.report_digits)
             if c.detail_key is not None:
-                details = solution.values[c.detail_key]
-                values[c.detail_key] = details[int(np.flatnonzero(mask)[c.worst(part, 0, len(part))])]
+                values[c.detail_key] = solution.values[c.detail_key][worst]
         speeds = solution.speeds if solution is not None else [pc.speed for pc in pm.pieces]
         row = dict(
             path=pm.index + 1,
@@ -226,9 +234,57 @@ def _path_rows(pm, solution, columns, piece_time):
             speed_mm_s=round(min(speeds[j] for j in js) / MM, 3),
             columns=values,
             max_torch_turn_deg=None if solution is None else
-            round(float(np.degrees(np.abs(solution.candidate.phi[mask]).max())), 2),
+            round(float(np.degrees(np.abs(solution.candidate.phi[idx]).max())), 2),
         )
-        yield row, None if solution is None else solution.q[mask][0]
+        yield row, None if solution is None else solution.q[idx[0]]
+
+
+def _columns_of_rows(columns, values: list, rows: list) -> dict:
+    """{constraint name: per row (the constraint's report value of the row, the sample its detail is read
+    at), or (None, None) where every value is NaN (nothing reached)}, `values` (N,) per column and `rows`
+    the sample indices (in order) of each row. The segment's `reduce` over its values that are not NaN
+    and its `worst` sample; for the constraints that keep the table's own `reduce` and `worst`, every
+    column and row of a path in a few array operations with the same numbers (the least or largest value;
+    the first sample holding it, NaN counted as +inf like np.nanargmin, or for "max" the first NaN like
+    np.argmax)."""
+    out = {}
+    plain = []
+    for c, v in zip(columns, values):
+        if type(c).reduce is constraints.Constraint.reduce and type(c).worst is constraints.Constraint.worst \
+                and all(len(idx) for idx in rows):
+            plain.append((c, v))
+            continue
+        found = []
+        for idx in rows:
+            part = v[idx]
+            if np.isnan(part).all():
+                found.append((None, None))
+                continue
+            worst = int(idx[c.worst(part, 0, len(part))]) if c.detail_key is not None else None
+            found.append((c.reduce(part[~np.isnan(part)]), worst))
+        out[c.name] = found
+    if not plain:
+        return out
+    order = np.concatenate(rows)
+    lengths = np.array([len(idx) for idx in rows])
+    starts = np.concatenate([[0], np.cumsum(lengths[:-1])])
+    row_of = np.repeat(np.arange(len(rows)), lengths)
+    # "max" columns negated (exactly), so that every column is a least value
+    sign = np.array([1.0 if c.sense == "min" else -1.0 for c, _ in plain])[:, None]
+    v = np.stack([values_[order] for _, values_ in plain]) * sign  # (C, n)
+    nan = np.isnan(v)
+    nans = np.add.reduceat(nan.astype(np.int64), starts, axis=1)  # (C, R)
+    filled = np.where(nan, np.inf, v)
+    best = np.minimum.reduceat(filled, starts, axis=1)
+    at = filled == best[:, row_of]
+    has_nan = (sign < 0) & (nans > 0)[:, row_of]
+    at = np.where(has_nan, nan, at)
+    first = np.minimum.reduceat(np.where(at, np.arange(len(order)), len(order)), starts, axis=1)
+    best = best * sign
+    for k, (c, _) in enumerate(plain):
+        out[c.name] = [(None, None) if nans[k, r] == lengths[r] else (float(best[k, r]), int(order[first[k, r]]))
+                       for r in range(len(rows))]
+    return out
 
 
 def _times_at(profile, s_values) -> np.ndarray:
