@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from compiler.collision.shapes import BoxObstacle, CylinderObstacle, MeshObstacle
-from compiler.collision.world import Obstacles, capsule_pairs_clearance
+from compiler.collision.world import Obstacles, body_pairs_clearance, capsule_pairs_clearance
 from compiler.robot_geometry import robot_solids
 
 FLANGE = 7  # index of the flange frame in Robot.link_frames
@@ -302,8 +302,7 @@ def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequ
     links, links_body, links_other = nearest(~scene.torch & scene.moving)
     if len(scene.pairs):
         i, j = scene.pairs[:, 0], scene.pairs[:, 1]
-        self_d = capsule_pairs_clearance(a[:, i], b[:, i], scene.radius[i][None, :],
-                                         a[:, j], b[:, j], scene.radius[j][None, :]).distance
+        self_d = body_pairs_clearance(a, b, scene.radius, i, j)
         k = np.argmin(self_d, axis=1)
         closest = self_d[rows, k]
         closer = closest < links

@@ -92,6 +92,16 @@ def capsule_pairs_clearance(a1, b1, r1, a2, b2, r2) -> PairClearance:
     return PairClearance((dist - radii).reshape(shape), p1.T.reshape(shape + (3,)), p2.T.reshape(shape + (3,)))
 
 
+def body_pairs_clearance(a: np.ndarray, b: np.ndarray, radius: np.ndarray, i: np.ndarray, j: np.ndarray) -> np.ndarray:
+    """(N, P) clearances between the capsules i[k] and j[k] of N poses of one set of B capsules (end
+    points a, b (N, B, 3), radii (B,)): `capsule_pairs_clearance(...).distance` (the same kernel on the
+    same numbers), gathered straight into the kernel's (3, N * P) rows, without the closest points."""
+    ends_a, ends_b = a.transpose(2, 0, 1), b.transpose(2, 0, 1)  # (3, N, B) views
+    p, q = ends_a[:, :, i].reshape(3, -1), ends_a[:, :, j].reshape(3, -1)
+    distance, _, _ = K.segment_segment(p, ends_b[:, :, i].reshape(3, -1) - p, q, ends_b[:, :, j].reshape(3, -1) - q)
+    return distance.reshape(len(a), len(i)) - (radius[i] + radius[j])[None, :]
+
+
 def capsule_travel(a0, b0, a1, b1) -> np.ndarray:
     """How far any point of a capsule moves when its end points go straight from a0, b0 to a1, b1.
 
@@ -316,6 +326,7 @@ class Obstacles:
             raise ValueError(f"sequence clearance: end points have shape {a.shape}, expected (N, K, 3)")
         n, k = a.shape[:2]
         r = np.broadcast_to(np.asarray(radius, dtype=float), (n, k))
+        flat_a, flat_b = a.reshape(-1, 3), b.reshape(-1, 3)
         distance = np.full((n, k), -np.inf)
         obstacle = np.full((n, k), -1, dtype=np.int64)
         axis_point = np.full((n, k, 3), np.nan)
@@ -355,9 +366,13 @@ class Obstacles:
             bound = np.full((n, k), -np.inf)
             for near in (before, after):
                 ok = (near >= 0) & (near < n)
-                i = np.clip(near, 0, n - 1)
-                travel = capsule_travel(a[i, cols], b[i, cols], a, b)
-                bound = np.maximum(bound, np.where(ok, distance[i, cols] - travel, -np.inf))
+                # the checked sample's row of each capsule, gathered by flat index (take: a third of the
+                # time of a[i, cols])
+                flat = (np.clip(near, 0, n - 1) * k + cols).reshape(-1)
+                a_near = flat_a.take(flat, axis=0).reshape(n, k, 3)
+                b_near = flat_b.take(flat, axis=0).reshape(n, k, 3)
+                travel = capsule_travel(a_near, b_near, a, b)
+                bound = np.maximum(bound, np.where(ok, distance.reshape(-1).take(flat).reshape(n, k) - travel, -np.inf))
             proven = ~checked & (bound >= threshold)
             distance = np.where(proven, bound, distance)
             settled |= proven
