@@ -279,18 +279,22 @@ def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequ
     d = np.full((n, nb), np.inf)
     which = np.full((n, nb), -1, dtype=np.int64)
     if scene.world is not None:
+        # the moving bodies only: the base's clearance is in neither value (where it stands is the
+        # cell's layout), and each capsule's is measured on its own, whatever the others
+        cols = np.flatnonzero(scene.moving)
+        a_m, b_m = a[:, cols], b[:, cols]  # copies
         # the exempt tip near the seam touches the work there, and whatever the work lies on
-        exempt = scene.exempt[None, :] & near_seam[:, None]
+        exempt = scene.exempt[None, cols] & near_seam[:, None]
         if exempt.any():
-            a, b = a.copy(), b.copy()
-            a[exempt] += FAR_M
-            b[exempt] += FAR_M
+            a_m[exempt] += FAR_M
+            b_m[exempt] += FAR_M
         if sequence is None:
-            found = scene.world.capsule_clearance(a, b, scene.radius[None, :])
+            found = scene.world.capsule_clearance(a_m, b_m, scene.radius[None, cols])
         else:
-            found = scene.world.sequence_clearance(a, b, scene.radius, threshold=sequence, runs=runs)
-        d, which = found.distance.copy(), found.obstacle.copy()
-        d[exempt], which[exempt] = np.inf, -1
+            found = scene.world.sequence_clearance(a_m, b_m, scene.radius[cols], threshold=sequence, runs=runs)
+        d_m, which_m = found.distance.copy(), found.obstacle.copy()
+        d_m[exempt], which_m[exempt] = np.inf, -1
+        d[:, cols], which[:, cols] = d_m, which_m
     rows = np.arange(n)
 
     def nearest(mask: np.ndarray):

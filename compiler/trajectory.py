@@ -38,9 +38,10 @@ def sample_trajectory(blocks, dt: float) -> tuple[Trajectory, Timeline]:
     t = np.arange(n) * dt
     if total - t[-1] > 1e-9:
         t = np.concatenate([t, [total]])
+    # np.zeros, not zeros_like: pages the OS zeroes as they are first written, not filled twice
     q = np.zeros((len(t), 6))
-    qd = np.zeros_like(q)
-    qdd = np.zeros_like(q)
+    qd = np.zeros((len(t), 6))
+    qdd = np.zeros((len(t), 6))
     motion = np.zeros(len(t), dtype=np.int64)
     start = 0.0
     starts = []
