@@ -190,32 +190,55 @@ def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, st
     if search is None:
         search = knot_search(samples, settings)
         solve_knots(robot, wobj, tcp, [search], score_fn, stats=stats, strict=strict)
-    grid, knots = search.grid, search.knots
-    k_n, m_n = len(grid), len(knots)
-    step = settings.turn_step_rad
-    turn_ok = np.ones(len(samples.s), dtype=bool) if samples.turn_ok is None else samples.turn_ok
-    q, valid, branches, score = search.q, search.valid, search.branches, search.score
-    nb = len(branches)
-    if nb == 0:
-        return []
+    return candidates_of(robot, settings, [(samples, search)], strict=strict)[0]
 
-    ds = np.diff(samples.s[knots])
-    speed = np.maximum(samples.speed[knots][1:], samples.speed[knots][:-1])
+
+def candidates_of(robot, settings, jobs, *, strict=True) -> list[list[Candidate]]:
+    """`candidates` of several paths, each (samples, its knot search solved by `solve_knots`): the
+    paths with as many knots, turns and branches are searched together, their DP steps one array
+    operation for all (every number as for the path alone: the operations are element by element)."""
+    out: list = [[] for _ in jobs]
+    shapes: dict = {}
+    for k, (_, search) in enumerate(jobs):
+        if len(search.branches):
+            shapes.setdefault(search.score.shape, []).append(k)
+    for group in shapes.values():
+        found = _dp([jobs[k] for k in group], robot, settings, strict)
+        for k, cands in zip(group, found):
+            out[k] = cands
+    return out
+
+
+def _dp(jobs, robot, settings, strict: bool) -> list[list[Candidate]]:
+    """The DP of `candidates` for G paths of one shape (M knots, K turns, B branches), stacked on a
+    first axis; each path's moves, values and back pointers are exactly those it gets alone."""
+    grid = jobs[0][1].grid
+    m_n, k_n, nb = jobs[0][1].score.shape
+    g_n = len(jobs)
+    step = settings.turn_step_rad
+    q = np.stack([search.q for _, search in jobs])  # (G, M, K, B, 6)
+    valid = np.stack([search.valid for _, search in jobs])
+    score = np.stack([search.score for _, search in jobs])
+    ds = np.array([np.diff(smp.s[search.knots]) for smp, search in jobs]).reshape(g_n, m_n - 1)
+    speed = np.array([np.maximum(smp.speed[search.knots][1:], smp.speed[search.knots][:-1])
+                      for smp, search in jobs]).reshape(g_n, m_n - 1)
     vlim = robot.velocity_limits * settings.max_joint_speed_ratio
-    best_min = score[0].copy()
-    best_sum = np.where(valid[0], score[0], UNREACHABLE)
-    back = np.zeros((m_n, k_n, nb), dtype=np.int64)
-    shift_max = np.zeros(max(m_n - 1, 0), dtype=np.int64)
+    best_min = score[:, 0].copy()
+    best_sum = np.where(valid[:, 0], score[:, 0], UNREACHABLE)
+    back = np.zeros((g_n, m_n, k_n, nb), dtype=np.int64)
+    shift_max = np.zeros((g_n, max(m_n - 1, 0)), dtype=np.int64)
     if k_n > 1:
         shift_max = np.minimum(np.floor(settings.turn_rate_rad_m * ds / step + 1e-9).astype(np.int64), k_n - 1)
-        # the torch holds its turn between knots where it may not turn (every sample after the first;
-        # the first may be the last of a weld, at the same place as the first of its escape)
-        turning = np.concatenate([[0], np.cumsum(turn_ok)])  # turning[i]: samples before i that may turn
-        frozen = turning[knots[1:] + 1] == turning[knots[:-1] + 1]
-        shift_max[frozen] = 0
-    top = int(shift_max.max()) if len(shift_max) else 0
+        for g, (smp, search) in enumerate(jobs):
+            # the torch holds its turn between knots where it may not turn (every sample after the first;
+            # the first may be the last of a weld, at the same place as the first of its escape)
+            turn_ok = np.ones(len(smp.s), dtype=bool) if smp.turn_ok is None else smp.turn_ok
+            turning = np.concatenate([[0], np.cumsum(turn_ok)])  # turning[i]: samples before i that may turn
+            knots = search.knots
+            shift_max[g, turning[knots[1:] + 1] == turning[knots[:-1] + 1]] = 0
+    top = int(shift_max.max()) if shift_max.size else 0
     # which moves between neighbouring knots the joints can follow, for every shift at once:
-    # ok[shift][m, k_to, b] for the move knot m -> m + 1 from turn k_to - shift to k_to
+    # ok[shift][g, m, k_to, b] for the move knot m -> m + 1 from turn k_to - shift to k_to
     ok_by_shift = {}
     moving = (ds > 1e-9) & (speed > 0)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -223,53 +246,76 @@ def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, st
     allowed = 2.0 * ds / ORIENT_LENGTH + 0.05  # reorienting in place: joints move about as much as the torch turns
     for shift in range(-top, top + 1):
         k_to = np.arange(max(0, shift), min(k_n, k_n + shift))
-        steps = _joint_steps(q[:-1][:, k_to - shift], q[1:][:, k_to])  # (M-1, K', 8, 6)
+        steps = _joint_steps(q[:, :-1][:, :, k_to - shift], q[:, 1:][:, :, k_to])  # (G, M-1, K', B, 6)
         steps = np.nan_to_num(steps, nan=np.inf)
-        needed = (steps * rate[:, None, None, None] / vlim).max(axis=-1)
-        still = steps.max(axis=-1) <= allowed[:, None, None]
+        # the largest over the axes, axis by axis (a max reduction over 6 is slow; the same values)
+        needed = steps[..., 0] * rate[:, :, None, None] / vlim[0]
+        still = steps[..., 0].copy()
+        whole = steps[..., 0].copy()
+        for axis in range(1, 6):
+            np.maximum(needed, steps[..., axis] * rate[:, :, None, None] / vlim[axis], out=needed)
+            np.maximum(still, steps[..., axis], out=still)
+            if axis in _NO_WRAP:
+                np.maximum(whole, steps[..., axis], out=whole)
+        still = still <= allowed[:, :, None, None]
         # IK gives every axis within one turn: an axis that does not wrap (1, 2, 3, 5) seen more than
         # half a turn away at the next knot went round through +-180 deg, which it cannot (at a slow
         # weld speed the half turn would otherwise pass the speed rule)
-        whole = steps[..., _NO_WRAP].max(axis=-1) <= math.pi
-        ok = np.where(moving[:, None, None], (needed <= 1.0) & whole, still)
+        whole = whole <= math.pi
+        ok = np.where(moving[:, :, None, None], (needed <= 1.0) & whole, still)
         # the turns k_to - shift -> k_to are contiguous ranges: slices (views), not index arrays
         lo, hi = max(0, shift), min(k_n, k_n + shift)
         ok_by_shift[shift] = (slice(lo, hi), slice(lo - shift, hi - shift), np.arange(lo - shift, hi - shift)[:, None],
-                              TURN_PENALTY * abs(shift), ok & (abs(shift) <= shift_max)[:, None, None])
+                              TURN_PENALTY * abs(shift), ok & (abs(shift) <= shift_max)[:, :, None, None])
     for m in range(1, m_n):
-        new_min = np.full((k_n, nb), UNREACHABLE * 2)
-        new_sum = np.full((k_n, nb), UNREACHABLE * 2)
-        arg = back[m]
-        score_m = score[m]
+        new_min = np.full((g_n, k_n, nb), UNREACHABLE * 2)
+        new_sum = np.full((g_n, k_n, nb), UNREACHABLE * 2)
+        arg = back[:, m]
+        score_m = score[:, m]
         for shift, (to, frm, k_from, penalty, ok_all) in ok_by_shift.items():
-            if abs(shift) > shift_max[m - 1]:
+            active = abs(shift) <= shift_max[:, m - 1]  # the paths that may turn this much here
+            if not active.any():
                 continue
-            score_to = score_m[to]
-            cand_min = np.minimum(best_min[frm], score_to)
-            cand_sum = best_sum[frm] + score_to - penalty
+            score_to = score_m[:, to]
+            cand_min = np.minimum(best_min[:, frm], score_to)
+            cand_sum = best_sum[:, frm] + score_to - penalty
             if strict:
-                cand_min = np.where(ok_all[m - 1], cand_min, UNREACHABLE * 2)
-            cur_min, cur_sum = new_min[to], new_sum[to]
+                cand_min = np.where(ok_all[:, m - 1], cand_min, UNREACHABLE * 2)
+            cur_min, cur_sum = new_min[:, to], new_sum[:, to]
             better = (cand_min > cur_min + 1e-9) | ((np.abs(cand_min - cur_min) <= 1e-9) & (cand_sum > cur_sum))
+            better &= active[:, None, None]
             np.copyto(cur_min, cand_min, where=better)
             np.copyto(cur_sum, cand_sum, where=better)
-            np.copyto(arg[to], k_from, where=better)
+            np.copyto(arg[:, to], k_from, where=better)
         best_min, best_sum = new_min, new_sum
 
+    # each branch's best final turn: the largest (bottleneck, sum), the last turn among equals (what
+    # np.lexsort((sum, bottleneck))[-1] picks), then traced back
+    top_min = best_min.max(axis=1, keepdims=True)
+    at_top = best_min == top_min
+    sums = np.where(at_top, best_sum, -np.inf)
+    at_top &= sums == sums.max(axis=1, keepdims=True)
+    k_end = k_n - 1 - np.argmax(at_top[:, ::-1], axis=1)  # (G, B)
+    trace = np.zeros((g_n, m_n, nb), dtype=np.int64)
+    trace[:, -1] = k_end
+    g_index, b_index = np.arange(g_n)[:, None], np.arange(nb)[None, :]
+    for m in range(m_n - 1, 0, -1):
+        trace[:, m - 1] = back[g_index, m, trace[:, m], b_index]
     out = []
-    for b_index, b in enumerate(branches):
-        b = int(b)
-        k_end = int(np.lexsort((best_sum[:, b_index], best_min[:, b_index]))[-1])
-        if best_min[k_end, b_index] <= UNREACHABLE / 2:
-            continue
-        path = np.zeros(m_n, dtype=np.int64)
-        path[-1] = k_end
-        for m in range(m_n - 1, 0, -1):
-            path[m - 1] = back[m, path[m], b_index]
-        phi = np.interp(samples.s, samples.s[knots], grid[path]) if m_n > 1 else np.full(len(samples.s), grid[path[0]])
-        out.append((float(best_min[k_end, b_index]), float(best_sum[k_end, b_index]), Candidate(b, phi, float(best_min[k_end, b_index]))))
-    out.sort(key=lambda item: (-item[0], -item[1]))
-    return [c for _, _, c in out]
+    for g, (smp, search) in enumerate(jobs):
+        found = []
+        knot_s = smp.s[search.knots]
+        for b in range(nb):
+            bottleneck = best_min[g, k_end[g, b], b]
+            if bottleneck <= UNREACHABLE / 2:
+                continue
+            turns = grid[trace[g, :, b]]
+            phi = np.interp(smp.s, knot_s, turns) if m_n > 1 else np.full(len(smp.s), turns[0])
+            found.append((float(bottleneck), float(best_sum[g, k_end[g, b], b]),
+                          Candidate(int(search.branches[b]), phi, float(bottleneck))))
+        found.sort(key=lambda item: (-item[0], -item[1]))
+        out.append([c for _, _, c in found])
+    return out
 
 
 def branch_solutions(robot, wobj, tcp, jobs, *, stats=None) -> list[tuple[np.ndarray, np.ndarray]]:
@@ -331,8 +377,9 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
     for batch in _batches(paths, cell, score_fn, stats):
         t0 = time.perf_counter()
         searches = {pm.index: search for pm, search in batch}
-        found = {pm.index: candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, stats=stats,
-                                      search=search) for pm, search in batch if not pm.failures}
+        searched = [(pm, search) for pm, search in batch if not pm.failures]
+        found = {pm.index: cands for (pm, _), cands in
+                 zip(searched, candidates_of(robot, settings, [(pm.samples, search) for pm, search in searched]))}
         stats["search_s"] += time.perf_counter() - t0
         ahead = _first_candidates_ahead(cell, [pm for pm, _ in batch], found, q_prev, margin, stats, scene, near)
         for pm, _ in batch:

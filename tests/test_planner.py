@@ -353,26 +353,29 @@ def test_turning_torch_on_a_line_is_what_the_controller_interpolates_between_tar
     import compiler.search as planner_module
     from compiler.search import Candidate
 
-    real = planner_module.candidates
+    real = planner_module.candidates_of
 
-    def with_a_turn_profile(robot, wobj, tcp, samples, settings, score_fn, **kw):
-        # the best candidate, its turn bent into a tent along the weld: 0 -> 20 deg -> 0
-        best = real(robot, wobj, tcp, samples, settings, score_fn, **kw)[0]
-        s = samples.s
-        weld = samples.turn_ok
-        s0, s1 = s[weld].min(), s[weld].max()
-        tent = np.radians(20.0) * np.clip(1 - np.abs(2 * (s - s0) / (s1 - s0) - 1), 0, 1)
-        return [Candidate(best.branch, best.phi + np.where(weld, tent, 0.0), best.score)]
+    def with_a_turn_profile(robot, settings, jobs, **kw):
+        # each path's best candidate, its turn bent into a tent along the weld: 0 -> 20 deg -> 0
+        out = []
+        for (samples, _), found in zip(jobs, real(robot, settings, jobs, **kw)):
+            best = found[0]
+            s = samples.s
+            weld = samples.turn_ok
+            s0, s1 = s[weld].min(), s[weld].max()
+            tent = np.radians(20.0) * np.clip(1 - np.abs(2 * (s - s0) / (s1 - s0) - 1), 0, 1)
+            out.append([Candidate(best.branch, best.phi + np.where(weld, tent, 0.0), best.score)])
+        return out
 
     cell = load_cell(robot_name="irb1400")
 
     robot = cell.robot
     program = weld_program(Line([0.05, 0.10, 0.01], [0.25, 0.12, 0.01]))
-    planner_module.candidates = with_a_turn_profile
+    planner_module.candidates_of = with_a_turn_profile
     try:
         planned = plan(program, cell)
     finally:
-        planner_module.candidates = real
+        planner_module.candidates_of = real
     weld = [(k, m) for k, m in enumerate(planned.motions) if m.role is Role.WELD]
     assert len(weld) >= 2  # targets where the turn profile bends
     traj = planned.trajectory

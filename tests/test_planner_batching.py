@@ -71,6 +71,31 @@ def test_solved_search_gives_the_candidates_of_a_fresh_one():
             np.testing.assert_array_equal(a.phi, b.phi)
 
 
+@pytest.mark.parametrize("strict", [True, False])
+def test_turn_search_of_many_paths_at_once_is_each_paths_own(strict):
+    """candidates_of stacks the paths of one shape (knots x turns x branches) into one DP: every path
+    gets the branches, scores and turn profiles it gets searched alone."""
+    from compiler.search import candidates_of
+
+    cell = load_cell(robot_name="irb1400")
+    robot, settings = cell.robot, cell.settings
+    score = score_function(robot, settings)
+    program = scattered_seams(14, seed=5)
+    builds = [build_path(i, p, program, settings, np.zeros(3)) for i, p in enumerate(program.paths)]
+    searches = [knot_search(b.samples, settings) for b in builds]
+    solve_knots(robot, cell.wobj, cell.tool.tcp, searches, score, strict=strict)
+    shapes = [s.score.shape for s in searches]
+    assert max(shapes.count(x) for x in shapes) > 1, "some paths share a shape: they are searched stacked"
+    assert len(set(shapes)) > 1, "and some do not"
+    together = candidates_of(robot, settings, [(b.samples, s) for b, s in zip(builds, searches)], strict=strict)
+    for build, search_, found in zip(builds, searches, together):
+        alone = candidates_of(robot, settings, [(build.samples, search_)], strict=strict)[0]
+        assert found, "every seam here has a configuration"
+        assert [(c.branch, c.score) for c in found] == [(c.branch, c.score) for c in alone]
+        for a, b in zip(found, alone):
+            np.testing.assert_array_equal(a.phi, b.phi)
+
+
 @pytest.mark.parametrize("robot_name", ["irb1400", "hp6"])
 def test_report_configuration_of_many_joint_vectors_at_once(robot_name):
     robot = load_cell(robot_name=robot_name).robot
