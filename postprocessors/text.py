@@ -144,6 +144,18 @@ def printable(text: str, *, charset: str = "ascii", forbidden: str = "", max_len
     cannot hold become `U+XXXX`, and every character of `forbidden` becomes `?`; so nothing
     that came from a drawing can end the comment or the line.
     """
+    if text.isascii() and text.isprintable() and not any(char in text for char in forbidden):
+        # printable ASCII (no control character, every charset holds it): each character stays itself
+        out = [text]
+    else:
+        out = _printable_chars(text, charset, forbidden)
+    result = " ".join("".join(out).split())
+    if max_length is not None and len(result) > max_length:
+        result = result[: max(0, max_length - 3)] + "..." if max_length > 3 else result[:max_length]
+    return result
+
+
+def _printable_chars(text: str, charset: str, forbidden: str) -> list:
     out = []
     for char in text:
         if unicodedata.category(char)[0] == "C" or char in "\u2028\u2029":
@@ -158,10 +170,7 @@ def printable(text: str, *, charset: str = "ascii", forbidden: str = "", max_len
             out.append(f"U+{ord(char):04X}")
             continue
         out.append(char)
-    result = " ".join("".join(out).split())
-    if max_length is not None and len(result) > max_length:
-        result = result[: max(0, max_length - 3)] + "..." if max_length > 3 else result[:max_length]
-    return result
+    return out
 
 
 def rapid_string(text: str, *, max_length: int = 80) -> str:
