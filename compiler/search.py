@@ -635,9 +635,10 @@ def _air_speeds(pm, robot, q: np.ndarray, ratio: np.ndarray, settings) -> tuple[
             speed *= settings.max_joint_speed_ratio / worst
         qs, ss = q[mask], pc.s
         if len(ss) >= 3:
-            slope = np.gradient(qs, ss, axis=0)
+            gradient = _gradient_along(ss)
+            slope = gradient(qs)
             d1 = np.abs(slope).max(axis=0)
-            d2 = np.abs(np.gradient(slope, ss, axis=0)).max(axis=0)
+            d2 = np.abs(gradient(slope)).max(axis=0)
             alim = robot.acceleration_limits
             # the path's curvature in joint space takes at most half of each joint's acceleration ...
             with np.errstate(divide="ignore"):
@@ -651,3 +652,31 @@ def _air_speeds(pm, robot, q: np.ndarray, ratio: np.ndarray, settings) -> tuple[
         speeds.append(speed)
         accels.append(accel)
     return tuple(speeds), tuple(accels)
+
+
+def _gradient_along(x: np.ndarray):
+    """f (n, ...) -> np.gradient(f, x, axis=0) for samples at x (n >= 2; edge_order 1): numpy's own
+    expressions (uniform spacing when every step is equal, else the weights of uneven steps), with
+    the weights worked out once for the several arrays sampled at the same x and without
+    np.gradient's per-call argument handling."""
+    dx = np.diff(x)
+    uniform = bool((dx == dx[0]).all())
+    if not uniform:
+        dx1, dx2 = dx[0:-1], dx[1:]
+        a = (-(dx2) / (dx1 * (dx1 + dx2)))[:, None]
+        b = ((dx2 - dx1) / (dx1 * dx2))[:, None]
+        c = (dx1 / (dx2 * (dx1 + dx2)))[:, None]
+
+    def gradient(f: np.ndarray) -> np.ndarray:
+        out = np.empty_like(f)
+        if uniform:
+            out[1:-1] = (f[2:] - f[:-2]) / (2.0 * dx[0])
+            out[0] = (f[1] - f[0]) / dx[0]
+            out[-1] = (f[-1] - f[-2]) / dx[0]
+        else:
+            out[1:-1] = a * f[:-2] + b * f[1:-1] + c * f[2:]
+            out[0] = (f[1] - f[0]) / dx[0]
+            out[-1] = (f[-1] - f[-2]) / dx[-1]
+        return out
+
+    return gradient

@@ -132,3 +132,48 @@ def test_a_failing_path_inside_a_batch_reports_exactly_as_alone(monkeypatch):
     alone = failures()
     assert together == alone
     assert {f.path for f in together} == {3} and together[0].check == "reach"
+
+
+def test_gradient_along_the_samples_is_numpys():
+    """The arc-off speed limits differentiate q(s) with numpy's np.gradient expressions worked out once
+    per piece: the same bits on even and uneven sample spacing, for a gradient and a gradient of it."""
+    from compiler.search import _gradient_along
+
+    rng = np.random.default_rng(1)
+    for trial in range(300):
+        n = int(rng.integers(3, 40))
+        x = np.cumsum(rng.uniform(1e-4, 2e-3, n)) if trial % 3 else np.arange(n) * 1e-3
+        f = rng.normal(size=(n, 6))
+        gradient = _gradient_along(x)
+        np.testing.assert_array_equal(gradient(f), np.gradient(f, x, axis=0))
+        np.testing.assert_array_equal(gradient(gradient(f)), np.gradient(np.gradient(f, x, axis=0), x, axis=0))
+
+
+def test_report_columns_of_all_rows_at_once_are_each_rows_own():
+    """build_report reduces a path's columns for all its rows together: every row's value and worst
+    sample are what the constraint's own reduce and worst give row by row, NaN and +inf included
+    (a min column: np.nanmin, the first least sample; a max column: the largest, np.argmax's first NaN)."""
+    from compiler.constraints import by_name
+    from compiler.report import _columns_of_rows
+
+    rng = np.random.default_rng(2)
+    columns = [by_name("wrist"), by_name("sigma_min"), by_name("joint_speed"), by_name("torch_clearance")]
+    for trial in range(200):
+        n = int(rng.integers(4, 60))
+        values = [np.round(rng.normal(size=n), 1) for _ in columns]  # rounded: ties happen
+        for v in values:
+            v[rng.random(n) < 0.2] = np.nan
+            v[rng.random(n) < 0.1] = np.inf
+        if trial % 5 == 0:
+            values[0][: n // 2] = np.nan  # a row with no value at all
+        cuts = np.sort(rng.choice(np.arange(1, n), size=min(3, n - 1), replace=False))
+        rows = [np.arange(a, b) for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [n]]))]
+        got = _columns_of_rows(columns, values, rows)
+        for c, v in zip(columns, values):
+            for (value, worst), idx in zip(got[c.name], rows):
+                part = v[idx]
+                if np.isnan(part).all():
+                    assert (value, worst) == (None, None)
+                    continue
+                assert value == c.reduce(part[~np.isnan(part)])
+                assert worst == idx[c.worst(part, 0, len(part))]
