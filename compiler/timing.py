@@ -19,10 +19,12 @@ class _PyplotOnDemand(types.ModuleType):
     """What toppra's modules get for `matplotlib.pyplot`: the real module, imported on first use.
 
     toppra imports pyplot at the top of two modules only to draw plots on request, which the
-    planner never makes; importing it costs about 0.6 s of CPU, a tenth of a 100-seam compile."""
+    planner never makes; importing it costs about 0.6 s of CPU, a tenth of a 100-seam compile.
+    The import stays toppra's (matplotlib is its dependency, not ours): the stand-in imports the
+    module it stands in for, by its own name, when toppra first uses it."""
 
     def __getattr__(self, name):
-        return getattr(importlib.import_module("matplotlib.pyplot"), name)
+        return getattr(importlib.import_module(self.__name__), name)
 
 
 def _import_toppra():
