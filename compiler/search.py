@@ -80,15 +80,18 @@ def unwrap_wrist(q: np.ndarray, limits: np.ndarray, q_ref=None, margin: float = 
         column = q[valid, axis]
         column = np.unwrap(column)
         lo, hi = limits[axis]
-        best, best_key = column, None
+        # rounding is monotonic, so the shifted column's least, largest and first values are those of
+        # the column shifted: (column + c).min() == column.min() + c, bit for bit
+        least, largest, first = column.min(), column.max(), column[0]
+        best_turns, best_key = 0, None
         for turns in range(-2, 3):
-            shifted = column + 2 * math.pi * turns
-            room = min(shifted.min() - lo, hi - shifted.max())
-            near = 0.0 if q_ref is None else abs(shifted[0] - q_ref[axis])
+            shift = 2 * math.pi * turns
+            room = min((least + shift) - lo, hi - (largest + shift))
+            near = 0.0 if q_ref is None else abs((first + shift) - q_ref[axis])
             key = (round(min(room - margin, 0.0), 9), -near)
             if best_key is None or key > best_key:
-                best, best_key = shifted, key
-        q[valid, axis] = best
+                best_turns, best_key = turns, key
+        q[valid, axis] = column + 2 * math.pi * best_turns
     return q
 
 

@@ -177,3 +177,42 @@ def test_report_columns_of_all_rows_at_once_are_each_rows_own():
                     continue
                 assert value == c.reduce(part[~np.isnan(part)])
                 assert worst == idx[c.worst(part, 0, len(part))]
+
+
+def test_wrist_unwrapping_picks_the_turns_a_shift_of_every_sample_picks():
+    """unwrap_wrist scores each whole-turn shift of axes 4 and 6 from the column's least, largest and
+    first value; the oracle shifts every sample and scores those arrays: the same joints, bit for bit."""
+    import math
+
+    from compiler.search import unwrap_wrist
+
+    def by_shifting_every_sample(q, limits, q_ref, margin):
+        q = q.copy()
+        valid = ~np.isnan(q).any(axis=1)
+        for axis in (3, 5):
+            column = np.unwrap(q[valid, axis])
+            lo, hi = limits[axis]
+            best, best_key = column, None
+            for turns in range(-2, 3):
+                shifted = column + 2 * math.pi * turns
+                room = min(shifted.min() - lo, hi - shifted.max())
+                near = 0.0 if q_ref is None else abs(shifted[0] - q_ref[axis])
+                key = (round(min(room - margin, 0.0), 9), -near)
+                if best_key is None or key > best_key:
+                    best, best_key = shifted, key
+            q[valid, axis] = best
+        return q
+
+    limits = np.array([[-3.0, 3.0], [-2.0, 2.0], [-2.0, 2.0], [-5.0, 5.0], [-2.0, 2.0], [-7.0, 7.0]])
+    rng = np.random.default_rng(4)
+    for trial in range(400):
+        n = int(rng.integers(1, 40))
+        q = rng.uniform(-math.pi, math.pi, (n, 6))
+        if trial % 4 == 0:
+            q[rng.random(n) < 0.2] = np.nan
+        if not (~np.isnan(q).any(axis=1)).any():
+            continue
+        q_ref = None if trial % 3 == 0 else rng.uniform(-6.0, 6.0, 6)
+        margin = float(rng.choice([0.0, 0.05, 0.5]))
+        np.testing.assert_array_equal(unwrap_wrist(q, limits, q_ref, margin),
+                                      by_shifting_every_sample(q, limits, q_ref, margin))
