@@ -71,6 +71,31 @@ def test_solved_search_gives_the_candidates_of_a_fresh_one():
             np.testing.assert_array_equal(a.phi, b.phi)
 
 
+@pytest.mark.parametrize("strict", [True, False])
+def test_turn_search_of_many_paths_at_once_is_each_paths_own(strict):
+    """candidates_of stacks the paths of one shape (knots x turns x branches) into one DP: every path
+    gets the branches, scores and turn profiles it gets searched alone."""
+    from compiler.search import candidates_of
+
+    cell = load_cell(robot_name="irb1400")
+    robot, settings = cell.robot, cell.settings
+    score = score_function(robot, settings)
+    program = scattered_seams(14, seed=5)
+    builds = [build_path(i, p, program, settings, np.zeros(3)) for i, p in enumerate(program.paths)]
+    searches = [knot_search(b.samples, settings) for b in builds]
+    solve_knots(robot, cell.wobj, cell.tool.tcp, searches, score, strict=strict)
+    shapes = [s.score.shape for s in searches]
+    assert max(shapes.count(x) for x in shapes) > 1, "some paths share a shape: they are searched stacked"
+    assert len(set(shapes)) > 1, "and some do not"
+    together = candidates_of(robot, settings, [(b.samples, s) for b, s in zip(builds, searches)], strict=strict)
+    for build, search_, found in zip(builds, searches, together):
+        alone = candidates_of(robot, settings, [(build.samples, search_)], strict=strict)[0]
+        assert found, "every seam here has a configuration"
+        assert [(c.branch, c.score) for c in found] == [(c.branch, c.score) for c in alone]
+        for a, b in zip(found, alone):
+            np.testing.assert_array_equal(a.phi, b.phi)
+
+
 @pytest.mark.parametrize("robot_name", ["irb1400", "hp6"])
 def test_report_configuration_of_many_joint_vectors_at_once(robot_name):
     robot = load_cell(robot_name=robot_name).robot
@@ -107,3 +132,87 @@ def test_a_failing_path_inside_a_batch_reports_exactly_as_alone(monkeypatch):
     alone = failures()
     assert together == alone
     assert {f.path for f in together} == {3} and together[0].check == "reach"
+
+
+def test_gradient_along_the_samples_is_numpys():
+    """The arc-off speed limits differentiate q(s) with numpy's np.gradient expressions worked out once
+    per piece: the same bits on even and uneven sample spacing, for a gradient and a gradient of it."""
+    from compiler.search import _gradient_along
+
+    rng = np.random.default_rng(1)
+    for trial in range(300):
+        n = int(rng.integers(3, 40))
+        x = np.cumsum(rng.uniform(1e-4, 2e-3, n)) if trial % 3 else np.arange(n) * 1e-3
+        f = rng.normal(size=(n, 6))
+        gradient = _gradient_along(x)
+        np.testing.assert_array_equal(gradient(f), np.gradient(f, x, axis=0))
+        np.testing.assert_array_equal(gradient(gradient(f)), np.gradient(np.gradient(f, x, axis=0), x, axis=0))
+
+
+def test_report_columns_of_all_rows_at_once_are_each_rows_own():
+    """build_report reduces a path's columns for all its rows together: every row's value and worst
+    sample are what the constraint's own reduce and worst give row by row, NaN and +inf included
+    (a min column: np.nanmin, the first least sample; a max column: the largest, np.argmax's first NaN)."""
+    from compiler.constraints import by_name
+    from compiler.report import _columns_of_rows
+
+    rng = np.random.default_rng(2)
+    columns = [by_name("wrist"), by_name("sigma_min"), by_name("joint_speed"), by_name("torch_clearance")]
+    for trial in range(200):
+        n = int(rng.integers(4, 60))
+        values = [np.round(rng.normal(size=n), 1) for _ in columns]  # rounded: ties happen
+        for v in values:
+            v[rng.random(n) < 0.2] = np.nan
+            v[rng.random(n) < 0.1] = np.inf
+        if trial % 5 == 0:
+            values[0][: n // 2] = np.nan  # a row with no value at all
+        cuts = np.sort(rng.choice(np.arange(1, n), size=min(3, n - 1), replace=False))
+        rows = [np.arange(a, b) for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [n]]))]
+        got = _columns_of_rows(columns, values, rows)
+        for c, v in zip(columns, values):
+            for (value, worst), idx in zip(got[c.name], rows):
+                part = v[idx]
+                if np.isnan(part).all():
+                    assert (value, worst) == (None, None)
+                    continue
+                assert value == c.reduce(part[~np.isnan(part)])
+                assert worst == idx[c.worst(part, 0, len(part))]
+
+
+def test_wrist_unwrapping_picks_the_turns_a_shift_of_every_sample_picks():
+    """unwrap_wrist scores each whole-turn shift of axes 4 and 6 from the column's least, largest and
+    first value; the oracle shifts every sample and scores those arrays: the same joints, bit for bit."""
+    import math
+
+    from compiler.search import unwrap_wrist
+
+    def by_shifting_every_sample(q, limits, q_ref, margin):
+        q = q.copy()
+        valid = ~np.isnan(q).any(axis=1)
+        for axis in (3, 5):
+            column = np.unwrap(q[valid, axis])
+            lo, hi = limits[axis]
+            best, best_key = column, None
+            for turns in range(-2, 3):
+                shifted = column + 2 * math.pi * turns
+                room = min(shifted.min() - lo, hi - shifted.max())
+                near = 0.0 if q_ref is None else abs(shifted[0] - q_ref[axis])
+                key = (round(min(room - margin, 0.0), 9), -near)
+                if best_key is None or key > best_key:
+                    best, best_key = shifted, key
+            q[valid, axis] = best
+        return q
+
+    limits = np.array([[-3.0, 3.0], [-2.0, 2.0], [-2.0, 2.0], [-5.0, 5.0], [-2.0, 2.0], [-7.0, 7.0]])
+    rng = np.random.default_rng(4)
+    for trial in range(400):
+        n = int(rng.integers(1, 40))
+        q = rng.uniform(-math.pi, math.pi, (n, 6))
+        if trial % 4 == 0:
+            q[rng.random(n) < 0.2] = np.nan
+        if not (~np.isnan(q).any(axis=1)).any():
+            continue
+        q_ref = None if trial % 3 == 0 else rng.uniform(-6.0, 6.0, 6)
+        margin = float(rng.choice([0.0, 0.05, 0.5]))
+        np.testing.assert_array_equal(unwrap_wrist(q, limits, q_ref, margin),
+                                      by_shifting_every_sample(q, limits, q_ref, margin))
