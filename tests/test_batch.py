@@ -200,21 +200,24 @@ def test_inputs_of_one_name_are_refused_before_planning(tmp_path, monkeypatch, c
 
 
 def test_programs_of_one_name_from_two_drawings_are_not_overwritten(tmp_path, capsys):
-    # the S4C+ target keeps 16 characters of a program name: these two drawings give one name
-    first, second = tmp_path / "weld_fixture_number_1.dxf", tmp_path / "weld_fixture_number_2.dxf"
+    # two file names, one program name: a program name keeps letters, digits and `_` only, so
+    # `weld-1` and `weld_1` are both `weld_1` (neither is cut, so no tag tells them apart); the names
+    # differ, so batch plans both, and the later one fails with nothing of it written
+    first, second = tmp_path / "weld-1.dxf", tmp_path / "weld_1.dxf"
     part(1).write(first)
     part(2).write(second)
     singles = {}
     for path in (first, second):
         assert run(["compile", path, "--robot", ROBOT, "-o", tmp_path / path.stem], capsys) == 0
         singles[path] = programs(tmp_path / path.stem)
-    if set(singles[first]) != set(singles[second]):
-        pytest.skip("the target gives these drawings distinct program names, so nothing clashes")
+    assert list(singles[first]) == list(singles[second]) and len(singles[first]) == 1  # one file name
+    assert singles[first] != singles[second]  # two programs
     code = cli.main(["batch", str(first), str(second), "--robot", ROBOT, "-o", str(tmp_path / "out"), "--jobs", "1"])
     captured = capsys.readouterr()
     assert code == 2
     assert programs(tmp_path / "out") == singles[first]  # the first keeps the name, the second is not written
     rows = json.loads((tmp_path / "out" / "batch.json").read_text())["inputs"]
+    assert rows[0]["status"] == "compiled" and rows[1]["programs"] == []
     assert rows[1]["status"] == "failed" and "has the name of" in rows[1]["error"] and str(first) in rows[1]["error"]
     assert str(second) in captured.err
 
