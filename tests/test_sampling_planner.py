@@ -63,13 +63,19 @@ def torch_wall_clearance_mm(cell, chain, lo, hi) -> float:
     return worst * 1000.0
 
 
-def test_the_sampling_planner_routes_around_a_wall_and_every_leg_stays_clear(tmp_path):
-    cell, lo, hi = wall_cell(tmp_path)
+@pytest.fixture(scope="module")
+def routed(tmp_path_factory):
+    """The move from Q_A to Q_B planned once in this process: (cell, scene, wall lo, wall hi, vias)."""
+    cell, lo, hi = wall_cell(tmp_path_factory.mktemp("wall"))
     scene = build_scene(cell, cad2robot.load(SAMPLES / "book_linear_weld.dxf"))
+    return cell, scene, lo, hi, transits._sampling_planner(cell, scene, Q_A, Q_B)
+
+
+def test_the_sampling_planner_routes_around_a_wall_and_every_leg_stays_clear(routed):
+    cell, scene, lo, hi, vias = routed
     # the direct move drives the torch through the wall, the oracle agrees
     assert torch_wall_clearance_mm(cell, [Q_A, Q_B], lo, hi) < 0.0
     assert transits._line_collides(cell, scene, Q_A, Q_B)
-    vias = transits._sampling_planner(cell, scene, Q_A, Q_B)
     assert vias, "RRT-Connect found no route around the wall"
     chain = [Q_A, *vias, Q_B]
     lim = cell.robot.joint_limits
@@ -94,8 +100,10 @@ print(repr(np.round(np.array(vias), 9).tolist()))
 """
 
 
-def test_the_same_move_gets_the_same_vias_in_two_runs(tmp_path):
-    # a budget of validity checks, not seconds, and a fixed seed: one drawing, one program
-    runs = [subprocess.run([sys.executable, "-c", DRIVER, str(REPO), str(tmp_path)], capture_output=True, text=True,
-                           check=True).stdout for _ in range(2)]
-    assert runs[0] == runs[1] and runs[0].startswith("[[")
+def test_the_same_move_gets_the_same_vias_in_two_runs(routed, tmp_path):
+    # a budget of validity checks, not seconds, and a fixed seed: one drawing, one program. The two
+    # runs: this process (after whatever else it planned) and a fresh interpreter
+    here = repr(np.round(np.array(routed[4]), 9).tolist())
+    fresh = subprocess.run([sys.executable, "-c", DRIVER, str(REPO), str(tmp_path)], capture_output=True, text=True,
+                           check=True).stdout.strip()
+    assert fresh == here and here.startswith("[[")
