@@ -543,22 +543,21 @@ def test_serve_prints_the_url_and_stops(plan, capsys):
     stop = threading.Event()
     thread = threading.Thread(target=preview.serve, args=(plan, port), kwargs={"open_browser": False, "stop": stop})
     thread.start()
+    out = ""
     try:
         url = f"http://127.0.0.1:{port}/static/"
         deadline = time.monotonic() + 20
-        while True:
-            try:
-                with urllib.request.urlopen(url, timeout=2) as response:
-                    assert "cad2robot preview: book_linear_weld" in response.read().decode("utf-8")
-                break
-            except (urllib.error.URLError, ConnectionError):
-                assert time.monotonic() < deadline, "the preview server did not come up"
-                time.sleep(0.1)
+        # the URL is printed once the scene is shown (the port answers a little earlier, with no title yet)
+        while url not in out:
+            assert time.monotonic() < deadline, f"the preview server did not print its URL: {out!r}"
+            time.sleep(0.1)
+            out += capsys.readouterr().out
+        with urllib.request.urlopen(url, timeout=10) as response:
+            assert "cad2robot preview: book_linear_weld" in response.read().decode("utf-8")
     finally:
         stop.set()
         thread.join(20)
     assert not thread.is_alive()
-    assert url in capsys.readouterr().out
     assert _refused("127.0.0.1", port)
 
 
@@ -624,7 +623,11 @@ def test_cli_serves_until_ctrl_c(tmp_path):
 
 
 class Chromium:
-    """Headless Chromium driven over the DevTools protocol on a pipe (fds 3 and 4): stdlib only."""
+    """Headless Chromium driven over the DevTools protocol on a pipe (fds 3 and 4): stdlib only.
+
+    One browser serves many pages: `open` closes the page before it and opens a new one (a new
+    target, its own session); `errors` and `requested_urls` are those of the open page only.
+    """
 
     FLAGS = ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
              "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -655,6 +658,7 @@ class Chromium:
         self._id = 0
         self.events: list[dict] = []
         self.session = None
+        self.target = None
 
     def _pump(self, timeout: float) -> None:
         ready, _, _ = select.select([self._read_fd], [], [], max(0.0, timeout))
@@ -694,24 +698,36 @@ class Chromium:
             self.events.extend(self._messages())
 
     def open(self, url: str, timeout: float = 30.0) -> float:
-        """Open url in a new page; returns the seconds until its load event."""
-        target = self.send("Target.createTarget", {"url": "about:blank"}, page=False)["targetId"]
-        self.session = self.send("Target.attachToTarget", {"targetId": target, "flatten": True}, page=False)["sessionId"]
+        """Open url in a new page (closing the one before); returns the seconds until its load event."""
+        self.close_page()
+        self.target = self.send("Target.createTarget", {"url": "about:blank"}, page=False)["targetId"]
+        self.session = self.send("Target.attachToTarget", {"targetId": self.target, "flatten": True},
+                                 page=False)["sessionId"]
         for domain in ("Runtime", "Log", "Page", "Network"):
             self.send(f"{domain}.enable")
         start = time.monotonic()
         self.send("Page.navigate", {"url": url})
-        while not any(e.get("method") == "Page.loadEventFired" for e in self.events):
+        while not any(e.get("method") == "Page.loadEventFired" for e in self.page_events()):
             assert time.monotonic() - start < timeout, "the page did not load"
             self.wait(0.05)
         return time.monotonic() - start
+
+    def close_page(self) -> None:
+        """Close the open page, if any, and forget its events."""
+        if self.target is not None:
+            self.send("Target.closeTarget", {"targetId": self.target}, page=False)
+        self.target = self.session = None
+        self.events.clear()
+
+    def page_events(self) -> list[dict]:
+        return [e for e in self.events if e.get("sessionId") == self.session]
 
     def screenshot(self) -> bytes:
         return base64.b64decode(self.send("Page.captureScreenshot", {"format": "png"})["data"])
 
     def errors(self) -> list[str]:
         out = []
-        for e in self.events:
+        for e in self.page_events():
             method, params = e.get("method"), e.get("params", {})
             if method == "Runtime.exceptionThrown":
                 out.append(json.dumps(params["exceptionDetails"])[:300])
@@ -722,7 +738,8 @@ class Chromium:
         return out
 
     def requested_urls(self) -> list[str]:
-        return [e["params"]["request"]["url"] for e in self.events if e.get("method") == "Network.requestWillBeSent"]
+        return [e["params"]["request"]["url"] for e in self.page_events()
+                if e.get("method") == "Network.requestWillBeSent"]
 
     def close(self) -> None:
         try:
@@ -747,6 +764,45 @@ def chromium_exe():
     return CHROMIUM
 
 
+@pytest.fixture(scope="session")
+def shared_chromium(chromium_exe):
+    """One headless Chromium for every browser test of this process (a start costs about a second)."""
+    browser = Chromium(chromium_exe)
+    yield browser
+    browser.close()
+
+
+@pytest.fixture
+def browser(shared_chromium):
+    """The shared Chromium; the test's page is closed after it."""
+    yield shared_chromium
+    shared_chromium.close_page()
+
+
+SCENE_JS = """(function () {
+  if (typeof viewer === "undefined" || !viewer.animator) return null;
+  var n = 0;
+  viewer.scene.traverse(function (o) {
+    if (o.geometry && o.geometry.attributes && o.geometry.attributes.position) n += o.geometry.attributes.position.count;
+  });
+  return {vertices: n, clips: viewer.animator.actions.length};
+})()"""
+
+
+def settle(browser, *, animated: bool = True, timeout: float = 20.0) -> dict:
+    """Wait until the page's scene is in: the robot's animation set (the last thing a page is sent)
+    when `animated`, and the scene's vertex count the same in two looks 0.2 s apart."""
+    deadline = time.monotonic() + timeout
+    last = None
+    while True:
+        now = _evaluate(browser, SCENE_JS)
+        if now is not None and now == last and (now["clips"] > 0 or not animated):
+            return now
+        assert time.monotonic() < deadline, f"the scene did not come in {timeout} s: {now}"
+        last = now
+        browser.wait(0.2)
+
+
 def _image(png: bytes) -> np.ndarray:
     from PIL import Image
 
@@ -760,24 +816,20 @@ def _book_page(tmp_path) -> tuple[Path, str]:
     return path, "planner"
 
 
-def _watch(chromium_exe, url):
-    """Open url, let the scene load, and take two screenshots a second apart; also the console
+def _watch(browser, url):
+    """Open url, let the scene come in, and take two screenshots a second apart; also the console
     errors and every URL the page asked for."""
-    browser = Chromium(chromium_exe)
-    try:
-        browser.open(url)
-        browser.wait(2.0)  # the scene is decoded (from data: URLs or the websocket) after the load event
-        first = _image(browser.screenshot())
-        browser.wait(1.0)
-        second = _image(browser.screenshot())
-        return first, second, browser.errors(), browser.requested_urls()
-    finally:
-        browser.close()
+    browser.open(url)
+    settle(browser)  # the scene is decoded (from data: URLs or the websocket) after the load event
+    first = _image(browser.screenshot())
+    browser.wait(1.0)
+    second = _image(browser.screenshot())
+    return first, second, browser.errors(), browser.requested_urls()
 
 
-def test_static_page_of_the_book_sample_renders_and_moves_in_headless_chromium(chromium_exe, tmp_path):
+def test_static_page_of_the_book_sample_renders_and_moves_in_headless_chromium(browser, tmp_path):
     page, origin = _book_page(tmp_path)
-    first, second, errors, urls = _watch(chromium_exe, page.as_uri())
+    first, second, errors, urls = _watch(browser, page.as_uri())
     assert not errors, f"console errors ({origin}): {errors}"
     # offline: the page asks for nothing but itself and inline data
     assert all(u.startswith(("file:", "data:")) for u in urls), [u[:80] for u in urls]
@@ -791,11 +843,11 @@ def test_static_page_of_the_book_sample_renders_and_moves_in_headless_chromium(c
     assert changed > 500, f"only {changed} pixels changed in a second: the animation does not play"
 
 
-def test_live_page_gets_the_scene_over_the_websocket_and_moves(chromium_exe, plan, scene):
+def test_live_page_gets_the_scene_over_the_websocket_and_moves(browser, plan, scene):
     with preview.PreviewServer(port=0) as server:
         server.show(scene)
         url = server.url
-        first, second, errors, urls = _watch(chromium_exe, url)
+        first, second, errors, urls = _watch(browser, url)
     assert not errors, errors
     origin = url.split("/static/")[0] + "/"  # the page, its script, its (empty) icon: nothing elsewhere
     assert all(u.startswith((origin, "data:")) for u in urls), urls
@@ -940,25 +992,21 @@ def _evaluate(browser, expression):
     return result["result"]["value"]
 
 
-def test_the_page_frames_the_part_and_a_button_frames_the_cell_in_headless_chromium(chromium_exe, tmp_path):
+def test_the_page_frames_the_part_and_a_button_frames_the_cell_in_headless_chromium(browser, tmp_path):
     planned = real_plan()
     page = tmp_path / "book.html"
     preview.write_html(planned, page)
     sc = preview.build_scene(planned)
     part = [it.path for it in sc.items if it.group == "workpiece" or (it.group == "seam" and it.kind != "transit")]
-    browser = Chromium(chromium_exe)
-    try:
-        browser.open(page.as_uri())
-        browser.wait(2.0)
-        box = _evaluate(browser, PROJECT_JS % json.dumps(part))
-        base_before = _evaluate(browser, BASE_JS)
-        _evaluate(browser, 'document.getElementById("cad2robot-view-cell").click(); 1')
-        browser.wait(0.5)
-        base_after = _evaluate(browser, BASE_JS)
-        cell_box = _evaluate(browser, PROJECT_JS % json.dumps(part))
-        errors = browser.errors()
-    finally:
-        browser.close()
+    browser.open(page.as_uri())
+    settle(browser)
+    box = _evaluate(browser, PROJECT_JS % json.dumps(part))
+    base_before = _evaluate(browser, BASE_JS)
+    _evaluate(browser, 'document.getElementById("cad2robot-view-cell").click(); 1')
+    browser.wait(0.5)
+    base_after = _evaluate(browser, BASE_JS)
+    cell_box = _evaluate(browser, PROJECT_JS % json.dumps(part))
+    errors = browser.errors()
     assert not errors, errors
     assert box["n"] > 100 and box["behind"] == 0
     # the part is in the canvas and spans a good share of it (at least 25 % of its smaller side)
@@ -972,27 +1020,23 @@ def test_the_page_frames_the_part_and_a_button_frames_the_cell_in_headless_chrom
     assert max(cell_box["x1"] - cell_box["x0"], cell_box["y1"] - cell_box["y0"]) < share * min(box["w"], box["h"])
 
 
-def test_the_page_of_a_failing_plan_shows_the_failures_in_headless_chromium(chromium_exe, failing, tmp_path):
+def test_the_page_of_a_failing_plan_shows_the_failures_in_headless_chromium(browser, failing, tmp_path):
     planned, error = failing
     page = tmp_path / "failing.html"
     preview.write_html(planned, page)
-    browser = Chromium(chromium_exe)
-    try:
-        browser.open(page.as_uri())
-        browser.wait(2.5)
-        shot = _image(browser.screenshot())
-        legend = _evaluate(browser, 'document.getElementById("cad2robot-legend").innerText')
-        labels = _evaluate(browser, """Array.from(document.querySelectorAll(".cad2robot-failure-label"))
-            .map(function (d) { var r = d.getBoundingClientRect();
-                return {text: d.textContent, shown: d.style.display !== "none", x: r.left, y: r.top}; })""")
-        chart = _evaluate(browser, """(function () {
-            var svg = document.getElementById("cad2robot-joint-chart-svg"), r = svg.getBoundingClientRect();
-            return {w: r.width, h: r.height, series: svg.querySelectorAll("polyline.series").length,
-                    limits: svg.querySelectorAll("line.limit").length,
-                    marks: svg.querySelectorAll("line.failure-mark").length}; })()""")
-        errors, urls = browser.errors(), browser.requested_urls()
-    finally:
-        browser.close()
+    browser.open(page.as_uri())
+    settle(browser, animated=planned.trajectory is not None)
+    shot = _image(browser.screenshot())
+    legend = _evaluate(browser, 'document.getElementById("cad2robot-legend").innerText')
+    labels = _evaluate(browser, """Array.from(document.querySelectorAll(".cad2robot-failure-label"))
+        .map(function (d) { var r = d.getBoundingClientRect();
+            return {text: d.textContent, shown: d.style.display !== "none", x: r.left, y: r.top}; })""")
+    chart = _evaluate(browser, """(function () {
+        var svg = document.getElementById("cad2robot-joint-chart-svg"), r = svg.getBoundingClientRect();
+        return {w: r.width, h: r.height, series: svg.querySelectorAll("polyline.series").length,
+                limits: svg.querySelectorAll("line.limit").length,
+                marks: svg.querySelectorAll("line.failure-mark").length}; })()""")
+    errors, urls = browser.errors(), browser.requested_urls()
     assert not errors, errors
     assert all(u.startswith(("file:", "data:")) for u in urls), [u[:80] for u in urls]  # offline
     assert "plan failed" in legend and f"{len(error.failures)} check(s) failed" in legend
