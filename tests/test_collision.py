@@ -1,7 +1,10 @@
 """The collision world against an independent oracle: brute force over every triangle and primitive.
 
-The oracle minimises a point's distance along the capsule axis (a convex function) by golden-section
-search and checks it against dense samples; nothing of compiler.collision is used to compute it.
+Against triangles the oracle is the closed form of a segment's distance to a triangle (the least of
+its ends' distances to the triangle, its distances to the three edges, and where it crosses the
+triangle's plane); against solids it minimises a point's signed distance along the capsule axis (a
+convex function) by golden-section search. Both are checked against dense samples, and the closed
+form against the golden-section search too; nothing of compiler.collision is used to compute them.
 """
 
 from __future__ import annotations
@@ -79,6 +82,48 @@ def minimise_along(f, samples=41, iterations=48):
     return np.minimum(dense, f(0.5 * (lo + hi)))
 
 
+def segments_distance(a1, b1, a2, b2):
+    """Distance between segments a1-b1 and a2-b2 (broadcast), exact: the least of the four ends'
+    distances to the other segment and, where the common perpendicular's feet fall inside both
+    segments, its length (the squared distance is convex in the two parameters: its minimum over the
+    unit square is that critical point or on an edge of the square, an end of one segment)."""
+    d1, d2, w = b1 - a1, b2 - a2, a1 - a2
+    aa, ee, bb = np.sum(d1 * d1, axis=-1), np.sum(d2 * d2, axis=-1), np.sum(d1 * d2, axis=-1)
+    cc, ff = np.sum(d1 * w, axis=-1), np.sum(d2 * w, axis=-1)
+    den = aa * ee - bb * bb
+    ok = den > 1e-12 * aa * ee + 1e-300  # not parallel, neither a point
+    safe = np.where(ok, den, 1.0)
+    s, t = (bb * ff - cc * ee) / safe, (aa * ff - bb * cc) / safe
+    ok &= (s >= 0) & (s <= 1) & (t >= 0) & (t <= 1)
+    inner = np.linalg.norm(w + s[..., None] * d1 - t[..., None] * d2, axis=-1)
+    ends = np.minimum(np.minimum(point_segment_distance(a1, a2, b2), point_segment_distance(b1, a2, b2)),
+                      np.minimum(point_segment_distance(a2, a1, b1), point_segment_distance(b2, a1, b1)))
+    return np.where(ok, np.minimum(inner, ends), ends)
+
+
+def segment_triangles_distance(a, b, tri):
+    """Distance from segments a-b (..., 3) to triangles (..., 3, 3), broadcast, exact. The nearest
+    pair has its triangle point on an edge (a segment-edge distance) or inside the face; inside, the
+    segment point is an end, or the segment meets the face (where it crosses the plane), or the
+    segment runs parallel to the face and an end or an edge does as well."""
+    v0, v1, v2 = tri[..., 0, :], tri[..., 1, :], tri[..., 2, :]
+    out = np.minimum(point_triangles_distance(a, tri), point_triangles_distance(b, tri))
+    for p, q in ((v0, v1), (v1, v2), (v2, v0)):
+        out = np.minimum(out, segments_distance(a, b, p, q))
+    n = np.cross(v1 - v0, v2 - v0)
+    ha, hb = np.sum((a - v0) * n, axis=-1), np.sum((b - v0) * n, axis=-1)
+    crosses = (ha * hb <= 0) & (ha != hb)
+    f = np.where(crosses, ha / np.where(crosses, ha - hb, 1.0), 0.0)
+    x = a + f[..., None] * (b - a)
+    return np.where(crosses, np.minimum(out, point_triangles_distance(x, tri)), out)
+
+
+def oracle_mesh_sampled(a, b, tri):
+    """The same distance as oracle_mesh by golden-section search along the axis: the cross-check."""
+    a, b = np.atleast_2d(a)[:, None], np.atleast_2d(b)[:, None]
+    return minimise_along(lambda t: point_triangles_distance(a + np.asarray(t)[..., None] * (b - a), tri[None])).min(axis=1)
+
+
 def oracle_mesh(a, b, tri, within=np.inf):
     """Axis distance from segments a-b (n, 3) to the nearest of the triangles (F, 3, 3): (n,).
 
@@ -98,9 +143,7 @@ def oracle_mesh(a, b, tri, within=np.inf):
         used = np.flatnonzero(keep[block].any(axis=0))
         if len(used) == 0:
             continue
-        ab, bb, tb = a[block, None], b[block, None], tri[None, used]
-        each = minimise_along(lambda t: point_triangles_distance(ab + np.asarray(t)[..., None] * (bb - ab), tb))
-        out[block] = each.min(axis=1)
+        out[block] = segment_triangles_distance(a[block, None], b[block, None], tri[None, used]).min(axis=1)
     return out
 
 
@@ -195,7 +238,7 @@ def assert_exact(got, truth, what):
 
 
 def test_oracle_agrees_with_its_dense_samples():
-    # the oracle's own check: golden section never worse than 1e-3 m sampling, and close to it
+    # the oracle's own check: never worse than 1e-3 m sampling, and close to it
     rng = np.random.default_rng(0)
     tri = triangle_soup(rng, 30)
     a, b, _ = random_capsules(rng, 10)
@@ -203,6 +246,26 @@ def test_oracle_agrees_with_its_dense_samples():
         fine = np.min(point_triangles_distance(a[i] + np.linspace(0, 1, 2001)[:, None, None] * (b[i] - a[i]), tri[None]))
         assert oracle_mesh(a[i], b[i], tri)[0] <= fine + 1e-12
         assert fine - oracle_mesh(a[i], b[i], tri)[0] < 2e-4
+
+
+def test_the_closed_form_oracle_agrees_with_the_section_search():
+    # two ways to the same distance: per pair of segment and triangle, random, touching, crossing and
+    # parallel to the face, degenerate triangles and zero-length segments among them
+    rng = np.random.default_rng(3)
+    tri = triangle_soup(rng, 40)
+    a, b, _ = random_capsules(rng, 40)
+    centre = tri[3:13].mean(axis=1)
+    w = 0.1 * rng.normal(size=(10, 3))
+    a[4:14], b[4:14] = centre - w, centre + 0.5 * w  # through the faces' centres
+    edge = tri[13:18, 1] - tri[13:18, 0]
+    a[14:19] = tri[13:18, 0] + 0.02 * np.cross(edge, tri[13:18, 2] - tri[13:18, 0])  # over a face, along an edge
+    b[14:19] = a[14:19] + 0.5 * edge
+    closed = segment_triangles_distance(a[:, None], b[:, None], tri[None])
+    for i in range(len(a)):
+        sampled = minimise_along(lambda t: point_triangles_distance(a[i] + np.asarray(t)[..., None] * (b[i] - a[i]), tri))
+        np.testing.assert_allclose(closed[i], sampled, atol=1e-9)
+    assert np.all(closed[np.arange(4, 14), np.arange(3, 13)] < 1e-12)  # they do meet their faces
+    np.testing.assert_allclose(oracle_mesh(a, b, tri), oracle_mesh_sampled(a, b, tri), atol=1e-9)
 
 
 @pytest.mark.parametrize("seed", [1, 2])
