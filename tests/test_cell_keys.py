@@ -7,6 +7,7 @@ the default: the program text, the plan (trajectory and report), the robot's lim
 from __future__ import annotations
 
 import functools
+import json
 import re
 
 import numpy as np
@@ -112,8 +113,16 @@ def outcome(robot: str, sample: str, target: str | None, sections: dict, path=No
     return (b"".join(files.values()), planned.report.to_dict(), planned.trajectory.q.tobytes(), cell)
 
 
+_BASELINES: dict[str, tuple] = {}
+
+
 def baseline(robot: str, sample: str, target: str | None, extra: dict):
-    return outcome(robot, sample, target, extra)
+    """The outcome with the default cell (and `extra`): planned once per module, as planning is
+    deterministic and the probes only compare with it."""
+    key = json.dumps([robot, sample, target, extra], sort_keys=True)
+    if key not in _BASELINES:
+        _BASELINES[key] = outcome(robot, sample, target, extra)
+    return _BASELINES[key]
 
 
 # the book's seam 300 mm further out: its elbow margin is 69..94 deg there (the default cell's: 103..122)
