@@ -44,6 +44,7 @@ def rapid_errors(data: bytes, s4c: bool = False) -> list[str]:
 
     CONFIG.indentation_size = 2
     CONFIG.require_uppercase_keywords = True
+    _comments_taken_out_of_the_grammar()
     text = data.decode("latin-1")
     errors = []
     text = "\n".join(_strings_checked(line, n, errors) for n, line in enumerate(text.split("\n"), 1))
@@ -51,8 +52,38 @@ def rapid_errors(data: bytes, s4c: bool = False) -> list[str]:
         header = "%%%\n  VERSION:1\n  LANGUAGE:ENGLISH\n%%%\n\n"
         assert text.startswith(header)
         text = text[len(header):]  # the S4C+ file header is not RAPID: rapidchecker reads the module
-    return errors + [str(e) for e in rc_check.check_format(text)] + \
+    return errors + [str(e) for e in rc_check.check_format(_without_comments(text))] + \
         [str(e) for e in whitespace_checks.check_whitespace(text)]
+
+
+def _comments_taken_out_of_the_grammar() -> None:
+    """rapidchecker's grammar ignores comments (`!` to the end of the line) anywhere, by trying its
+    comment rule before every token it reads: about 40 % of its time on our programs. The rule is
+    dropped here, once per process, and `_without_comments` takes the comments out of the text
+    instead: the same verdicts and messages (tests/test_post_emitters.py checks both ways agree on
+    every golden RAPID program and on broken ones), in about half the time."""
+    from rapidchecker.parser import grammar
+
+    if getattr(grammar, "_cad2robot_comments_out", False):
+        return
+    seen, todo = set(), [grammar.module]
+    while todo:
+        element = todo.pop()
+        if id(element) in seen:
+            continue
+        seen.add(id(element))
+        element.ignoreExprs = []
+        todo.extend(getattr(element, "exprs", None) or [])
+        if getattr(element, "expr", None) is not None:
+            todo.append(element.expr)
+    grammar._cad2robot_comments_out = True
+
+
+def _without_comments(text: str) -> str:
+    """Every comment cut to nothing, each line kept (so line and column numbers stay): with the
+    strings already replaced by `"s"` (`_strings_checked`), a `!` outside a comment line always
+    starts a comment."""
+    return "\n".join("" if line.lstrip().startswith("!") else line.split("!", 1)[0] for line in text.split("\n"))
 
 
 # A RAPID string literal (RAPID kernel manual): ISO-8859-1 characters, `""` for a quote, `\\` for a
@@ -179,6 +210,45 @@ def test_rapidchecker_is_strict_enough_to_catch_a_broken_module(programs):
     assert rapid_errors(good.replace(b"ConfL \\On;", b"ConfL \\On")) != []  # a statement without `;`
     assert rapid_errors(good.replace(b"    MoveL", b"   MoveL", 1)) != []  # indentation
     assert rapid_errors(good.replace(b'TPWrite "cad2robot: ', b'TPWrite "cad2"robot: ')) != []  # a lone quote
+
+
+WITH_THE_COMMENT_RULE = """
+import json, sys
+sys.path.insert(0, sys.argv[1])
+import test_post_emitters as t
+t._comments_taken_out_of_the_grammar = lambda: None  # rapidchecker as it comes: its own comment rule
+t._without_comments = lambda text: text
+print(json.dumps([t.rapid_errors(text.encode("latin-1"), s4c) for text, s4c in json.load(open(sys.argv[2]))]))
+"""
+
+
+def test_rapidchecker_without_its_comment_rule_says_the_same(tmp_path):
+    # rapid_errors drops rapidchecker's comment rule and cuts the comments out itself: a fresh
+    # interpreter with the rule in place must say the same of a golden module (comment lines,
+    # indented ones and a trailing one added) and of broken variants of it, errors after comments too
+    import json
+    import subprocess
+    import sys
+
+    from support import REPO
+
+    good = (REPO / "tests/golden/book_linear_weld/irb1400-rapid/book_linear_weld.mod").read_text("latin-1")
+    s4c = (REPO / "tests/golden/book_linear_weld/irb1400-rapid-s4c").glob("*.prg").__next__().read_text("latin-1")
+    commented = good.replace("    ConfL \\On;", "    ! a comment; with [ ( and a quote \"\n      ! indented\n"
+                             "    ConfL \\On; ! trailing, MoveL")
+    assert commented != good
+    texts = [(good, False), (s4c, True), (commented, False),
+             (commented.replace("ConfL \\On;", "ConfL \\On", 1), False),  # a statement without `;`
+             (commented.replace("    MoveL", "   MoveL", 1), False),  # indentation
+             (commented.replace("ConfL \\On; ! trailing", "ConfL \\On ! ; trailing"), False),  # its `;` in a comment
+             (commented.replace("ENDPROC", "ENDPROC ! end\n  ! x\n  ENDPROC", 1), False)]
+    path = tmp_path / "texts.json"
+    path.write_text(json.dumps(texts))
+    theirs = json.loads(subprocess.run([sys.executable, "-c", WITH_THE_COMMENT_RULE, str(REPO / "tests"), str(path)],
+                                       capture_output=True, text=True, check=True).stdout)
+    ours = [rapid_errors(text.encode("latin-1"), s4c) for text, s4c in texts]
+    assert ours == theirs
+    assert ours[0] == ours[1] == ours[2] == [] and all(ours[3:])
 
 
 def test_rapid_data_speeds_zones_and_tool(programs):
