@@ -180,12 +180,11 @@ def test_legend_names_every_kind_with_lengths_in_mm(scene):
 
 
 def test_the_legend_gives_the_count_and_the_total_of_several_seams():
-    import cad2robot
     from cad2robot.preview import build_scene
-    from support import SAMPLES
+    from support.planned import planned_sample
 
-    program = cad2robot.load(SAMPLES / "box_frame_fillets.dxf")
-    sc = build_scene(cad2robot.plan(program, cad2robot.load_cell("irb1400")))
+    program, _, planned = planned_sample("irb1400", "box_frame_fillets")  # the run's one plan of it
+    sc = build_scene(planned)
     rows = {title: detail for title, _, detail in sc.legend}
     welds = [seg.length_m for path in program.paths for seg in path.welds]
     assert rows["weld (arc on)"] == f"{len(welds)} seams, {sum(welds) * 1e3:.1f} mm in all"
