@@ -113,16 +113,21 @@ def outcome(robot: str, sample: str, target: str | None, sections: dict, path=No
     return (b"".join(files.values()), planned.report.to_dict(), planned.trajectory.q.tobytes(), cell)
 
 
-_BASELINES: dict[str, tuple] = {}
+_OUTCOMES: dict[str, tuple] = {}
+
+
+def shared_outcome(robot: str, sample: str, target: str | None, sections: dict):
+    """outcome() of the shipped cell with `sections`, planned once per test process: planning is
+    deterministic and the probes only compare outcomes (the book sample's default is ~40 probes'
+    baseline; one probe's changed cell can be another's baseline)."""
+    key = json.dumps([robot, sample, target, sections], sort_keys=True)
+    if key not in _OUTCOMES:
+        _OUTCOMES[key] = outcome(robot, sample, target, sections)
+    return _OUTCOMES[key]
 
 
 def baseline(robot: str, sample: str, target: str | None, extra: dict):
-    """The outcome with the default cell (and `extra`): planned once per module, as planning is
-    deterministic and the probes only compare with it."""
-    key = json.dumps([robot, sample, target, extra], sort_keys=True)
-    if key not in _BASELINES:
-        _BASELINES[key] = outcome(robot, sample, target, extra)
-    return _BASELINES[key]
+    return shared_outcome(robot, sample, target, extra)
 
 
 # the book's seam 300 mm further out: its elbow margin is 69..94 deg there (the default cell's: 103..122)
@@ -265,7 +270,7 @@ def test_the_key_takes_effect(key, tmp_path):
         cell_file.write_text(re.sub(rf"^{euler} = .*$", "", default, flags=re.M), encoding="utf-8")
         new = outcome(robot, sample, target, sections, cell_file)
     else:
-        new = outcome(robot, sample, target, sections)
+        new = shared_outcome(robot, sample, target, sections)
     if effect.startswith("fails:"):
         assert base[0] != "failed"
         assert new[0] == "failed" and effect.split(":")[1] in new[1], new
