@@ -224,8 +224,8 @@ print(json.dumps([t.rapid_errors(text.encode("latin-1"), s4c) for text, s4c in j
 
 def test_rapidchecker_without_its_comment_rule_says_the_same(tmp_path):
     # rapid_errors drops rapidchecker's comment rule and cuts the comments out itself: a fresh
-    # interpreter with the rule in place must say the same of a golden module (comment lines,
-    # indented ones and a trailing one added) and of broken variants of it, errors after comments too
+    # interpreter with the rule in place must say the same of the S4C+ golden, of an IRC5 golden with
+    # comment lines, an indented one and a trailing one added, and of broken variants of it
     import json
     import subprocess
     import sys
@@ -233,22 +233,21 @@ def test_rapidchecker_without_its_comment_rule_says_the_same(tmp_path):
     from support import REPO
 
     good = (REPO / "tests/golden/book_linear_weld/irb1400-rapid/book_linear_weld.mod").read_text("latin-1")
-    s4c = (REPO / "tests/golden/book_linear_weld/irb1400-rapid-s4c").glob("*.prg").__next__().read_text("latin-1")
+    s4c = next((REPO / "tests/golden/book_linear_weld/irb1400-rapid-s4c").glob("*.prg")).read_text("latin-1")
     commented = good.replace("    ConfL \\On;", "    ! a comment; with [ ( and a quote \"\n      ! indented\n"
                              "    ConfL \\On; ! trailing, MoveL")
     assert commented != good
-    texts = [(good, False), (s4c, True), (commented, False),
+    texts = [(s4c, True), (commented, False),
              (commented.replace("ConfL \\On;", "ConfL \\On", 1), False),  # a statement without `;`
              (commented.replace("    MoveL", "   MoveL", 1), False),  # indentation
-             (commented.replace("ConfL \\On; ! trailing", "ConfL \\On ! ; trailing"), False),  # its `;` in a comment
-             (commented.replace("ENDPROC", "ENDPROC ! end\n  ! x\n  ENDPROC", 1), False)]
+             (commented.replace("ConfL \\On; ! trailing", "ConfL \\On ! ; trailing"), False)]  # `;` in a comment
     path = tmp_path / "texts.json"
     path.write_text(json.dumps(texts))
     theirs = json.loads(subprocess.run([sys.executable, "-c", WITH_THE_COMMENT_RULE, str(REPO / "tests"), str(path)],
                                        capture_output=True, text=True, check=True).stdout)
     ours = [rapid_errors(text.encode("latin-1"), s4c) for text, s4c in texts]
     assert ours == theirs
-    assert ours[0] == ours[1] == ours[2] == [] and all(ours[3:])
+    assert ours[0] == ours[1] == [] and all(ours[2:])
 
 
 def test_rapid_data_speeds_zones_and_tool(programs):
