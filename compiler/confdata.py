@@ -42,8 +42,12 @@ def abb_confdata(robot: Robot, q):
     qb = np.atleast_2d(q)
     if qb.shape[1] != 6 or np.isnan(qb).any():
         raise ValueError("confdata needs finite joint vectors of 6 axes")
+    # cfx bit 0 by the same boundary rule as the quadrants: axis 5 within BOUNDARY_SNAP_RAD of its
+    # zero counts as 0, not negative (the other bits do not depend on axis 5)
+    wrist = qb.copy()
+    wrist[:, 4] = _snap(wrist[:, 4], 2 * np.pi)
     out = np.stack(
-        [quadrant(qb[:, 0]), quadrant(qb[:, 3]), quadrant(qb[:, 5]), np.atleast_1d(robot.branch(qb))], axis=-1
+        [quadrant(qb[:, 0]), quadrant(qb[:, 3]), quadrant(qb[:, 5]), np.atleast_1d(robot.branch(wrist))], axis=-1
     )
     return tuple(int(v) for v in out[0]) if single else out
 

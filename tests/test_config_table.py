@@ -27,6 +27,10 @@ CONFDATA = [
     # axis 5 negative: cfx bit 0 (the wrist flipped)
     ("irb1400", (100, 10, 5, 120, -30, -250), (1, 1, -3, 1)),
     ("irb1400", (-30, 0, 0, -100, 30, 200), (-1, -2, 2, 0)),
+    # axis 5 a rounding hair below 0 (-1.34e-12 rad, as IK gives at the wrist singularity) is on the
+    # boundary, as the quadrants are: not negative, cfx bit 0 clear; a clear -0.01 deg sets it
+    ("irb1400", (0, 0, 0, 0, -7.7e-11, 0), (0, 0, 0, 0)),
+    ("irb1400", (0, 0, 0, 0, -0.01, 0), (0, 0, 0, 1)),
     # lower arm leaned back 70 deg, forearm raised 65: wrist centre at x = 0.15 - 0.564 - 0.72 cos 25
     # - 0.12 sin 25 = -1.12 m, behind axis 1 (bit 2); still in front of the lower arm's line
     ("irb1400", (0, -70, -65, 0, 20, 0), (0, 0, 0, 4)),
