@@ -74,6 +74,16 @@ def _to_old_generation() -> None:
 _ROW = np.dtype((np.void, 24))  # one (x, y, z) row of float64 as a single item
 
 
+def _block(rows: int) -> np.dtype:
+    return np.dtype((np.void, 24 * rows))
+
+
+def _blocks(target: np.ndarray, rows: int) -> np.ndarray:
+    """Every run of `rows` consecutive rows of the (N, 3) float array `target` as one item: item i
+    is rows i .. i + rows - 1 (the runs overlap; assigning disjoint runs copies each as one block)."""
+    return np.ndarray((len(target) - rows + 1,), dtype=_block(rows), buffer=target, strides=(24,))
+
+
 def _put_rows(target: np.ndarray, rows, values: np.ndarray) -> None:
     """target[rows] = values for (N, 3) float arrays, a row as one 24-byte item (several times
     faster than numpy's two-dimensional fancy assignment)."""
@@ -440,19 +450,19 @@ def _flatten_into(out, piece_start, skip, kind, p, q, c, nrm, r, s, chords):
         # np.linspace(0, 1, n + 1) and the rest as in `Arc.evaluate`, operation for operation
         angle = np.linspace(0.0, 1.0, count + 1)[None, k0:] * s[arcs[at]][:, None]
         cos, sin = np.cos(angle), np.sin(angle)
-        rows = (piece_start[arcs[at]][:, None] + np.arange(count + 1 - k0)[None, :]).reshape(-1)
-        # coordinate by coordinate: rows of n + 1 samples are long inner loops
+        # coordinate by coordinate into the (m, n + 1, 3) block: rows of n + 1 samples are long inner loops
         points = np.empty(angle.shape + (3,))
         flat = not (e1[at, 2].any() or e2[at, 2].any())
         if flat:  # arcs in planes z = const: 0 cos + 0 sin, times r, plus the centre's z is that z
             points[:, :, 2] = center[at, 2][:, None]
         for axis in range(2 if flat else 3):
-            x = cos * e1[at, axis][:, None]
+            x = points[:, :, axis]
+            np.multiply(cos, e1[at, axis][:, None], out=x)
             x += sin * e2[at, axis][:, None]
             x *= radius[at][:, None]
             x += center[at, axis][:, None]
-            points[:, :, axis] = x
-        _put_rows(out, rows, points.reshape(-1, 3))
+        # each arc's points are one run of rows of `out`: one copy of the run per arc
+        _blocks(out, angle.shape[1])[piece_start[arcs[at]]] = points.reshape(len(at), -1).view(_block(angle.shape[1]))[:, 0]
 
 
 def _made(cls, count: int, **fields) -> list:
