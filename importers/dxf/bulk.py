@@ -397,7 +397,7 @@ def _build_pieces(curves, table, composite, place, tol):
         out[piece_start[j]:piece_start[j + 1]] = points[skip[j]:]
     out.setflags(write=False)
     # the primitives: one object per piece, made as the dataclasses would (validated data)
-    prims = _piece_objects(kind, p, q, c, nrm, r, s, others)
+    prims = _piece_objects(kind, p, q, c, nrm, r, s, others, first_piece)
     # curve k owns pieces [piece_of[k], piece_of[k + 1]) and points [point_of[k], point_of[k + 1])
     owners = owner[first_piece]
     piece_at = np.flatnonzero(first_piece)
@@ -408,11 +408,12 @@ def _build_pieces(curves, table, composite, place, tol):
     parts = list(map(out.__getitem__, map(slice, point_of.tolist(), point_of[1:].tolist() + [total])))
     whole = composite[owners]
     primitives = np.empty(len(owners), dtype=object)
-    primitives[~whole] = list(map(prims.__getitem__, piece_at[~whole].tolist()))
+    primitives[~whole] = prims[piece_at[~whole]]
     if whole.any():
         at = np.flatnonzero(whole)
         ends = np.append(piece_at[1:], len(owner))
-        primitives[at] = _made(Composite, len(at), pieces=map(tuple, map(prims.__getitem__, map(
+        pieces = prims.tolist()
+        primitives[at] = _made(Composite, len(at), pieces=map(tuple, map(pieces.__getitem__, map(
             slice, piece_at[at].tolist(), ends[at].tolist()))))
     primitives = primitives.tolist()
     deque(map(dict.__setitem__, dicts, repeat("_primitive"), primitives), 0)
@@ -474,22 +475,67 @@ def _made(cls, count: int, **fields) -> list:
     return objects
 
 
-def _piece_objects(kind, p, q, c, nrm, r, s, others) -> list:
-    """Line and Arc objects of the pieces (the Ellipses from `others`), from read-only rows."""
-    prims = np.empty(len(kind), dtype=object)
+def _same_bits(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Rows of the (N, 3) float arrays `a` and `b` with the same 24 bytes (-0.0 is not 0.0)."""
+    a, b = np.ascontiguousarray(a).view(np.int64), np.ascontiguousarray(b).view(np.int64)
+    return (a[:, 0] == b[:, 0]) & (a[:, 1] == b[:, 1]) & (a[:, 2] == b[:, 2])
+
+
+def _objects(items: list) -> np.ndarray:
+    """A one-dimensional object array of `items` (arrays among them stay items)."""
+    return np.fromiter(items, dtype=object, count=len(items))
+
+
+def _row_views(rows: np.ndarray) -> list:
+    """One read-only (3,) view per row of a fresh copy of `rows`."""
+    rows = np.array(rows)
+    rows.setflags(write=False)
+    return list(rows)
+
+
+def _piece_objects(kind, p, q, c, nrm, r, s, others, first_piece) -> np.ndarray:
+    """Line and Arc objects of the pieces (the Ellipses from `others`), an object array.
+
+    Their points are read-only row views, one per value where pieces meet: a line's end is
+    the view of the next piece's start (or, the last piece of a curve, its first piece's
+    start) when the two have the same bits, and arcs with the same normal share its view.
+    The arrays are read-only, so sharing them shows in nothing but `is`."""
+    n_pieces = len(kind)
+    prims = np.empty(n_pieces, dtype=object)
+    starts = _row_views(p)  # a line's p0, an arc's start_point
     lines = np.flatnonzero(kind == _LINE)
     if len(lines):
-        p0, p1 = np.take(p, lines, axis=0), np.take(q, lines, axis=0)
-        p0.setflags(write=False)
-        p1.setflags(write=False)
-        prims[lines] = _made(Line, len(lines), p0=list(p0), p1=list(p1))
+        # the piece after each one in its curve, the first piece after the last
+        first_of = np.maximum.accumulate(np.where(first_piece, np.arange(n_pieces), 0))
+        after = np.arange(1, n_pieces + 1)
+        last = np.append(first_piece[1:], True)
+        after[last] = first_of[last]
+        meet = after[lines]
+        shared = _same_bits(np.take(q, lines, axis=0), np.take(p, meet, axis=0))
+        ends = np.empty(len(lines), dtype=object)
+        starts_array = _objects(starts)
+        ends[shared] = starts_array[meet[shared]]
+        own = np.flatnonzero(~shared)
+        if len(own):
+            ends[own] = _objects(_row_views(np.take(q, lines[own], axis=0)))
+        prims[lines] = _made(Line, len(lines), p0=starts_array[lines].tolist(), p1=ends.tolist())
+    else:
+        starts_array = _objects(starts)
     arcs = np.flatnonzero(kind == _ARC)
     if len(arcs):
-        start, center, normal = (np.take(a, arcs, axis=0) for a in (p, c, nrm))
-        for array in (start, center, normal):
-            array.setflags(write=False)
-        prims[arcs] = _made(Arc, len(arcs), center=list(center), normal=list(normal), radius=r[arcs].tolist(),
-                            start_point=list(start), sweep=s[arcs].tolist())
+        normal = np.take(nrm, arcs, axis=0)
+        normals = np.empty(len(arcs), dtype=object)
+        left = np.arange(len(arcs))
+        for _ in range(8):  # the few normals of a group (+Z and -Z in a plane drawing) shared
+            if not len(left):
+                break
+            same = _same_bits(normal[left], np.broadcast_to(normal[left[0]], (len(left), 3)))
+            normals[left[same]] = _objects(_row_views(normal[left[0]][None]) * int(same.sum()))
+            left = left[~same]
+        if len(left):
+            normals[left] = _objects(_row_views(normal[left]))
+        prims[arcs] = _made(Arc, len(arcs), center=_row_views(np.take(c, arcs, axis=0)), normal=normals.tolist(),
+                            radius=r[arcs].tolist(), start_point=starts_array[arcs].tolist(), sweep=s[arcs].tolist())
     for j, (ellipse, _) in others.items():
         prims[j] = ellipse
-    return prims.tolist()
+    return prims
