@@ -445,25 +445,47 @@ def _flatten_into(out, piece_start, skip, kind, p, q, c, nrm, r, s, chords):
     order = np.argsort(key, kind="stable")
     key = key[order]
     bounds = np.flatnonzero(key[1:] != key[:-1]) + 1
+    # in chunks of about _CHUNK points, through the same few buffers: they stay in the cache
+    # and the memory is not asked of the system again for every group
+    most = max(_CHUNK, int(n.max()) + 1)
+    buffers = np.empty((4, most)), np.empty(3 * most)
     for lo, hi in zip([0, *bounds.tolist()], [*bounds.tolist(), len(order)]):
-        at = order[lo:hi]
-        count, k0 = int(n[at[0]]), int(first[at[0]])
+        group = order[lo:hi]
+        count, k0 = int(n[group[0]]), int(first[group[0]])
+        width = count + 1 - k0
         # np.linspace(0, 1, n + 1) and the rest as in `Arc.evaluate`, operation for operation
-        angle = np.linspace(0.0, 1.0, count + 1)[None, k0:] * s[arcs[at]][:, None]
-        cos, sin = np.cos(angle), np.sin(angle)
-        # coordinate by coordinate into the (m, n + 1, 3) block: rows of n + 1 samples are long inner loops
-        points = np.empty(angle.shape + (3,))
-        flat = not (e1[at, 2].any() or e2[at, 2].any())
-        if flat:  # arcs in planes z = const: 0 cos + 0 sin, times r, plus the centre's z is that z
-            points[:, :, 2] = center[at, 2][:, None]
-        for axis in range(2 if flat else 3):
-            x = points[:, :, axis]
-            np.multiply(cos, e1[at, axis][:, None], out=x)
-            x += sin * e2[at, axis][:, None]
-            x *= radius[at][:, None]
-            x += center[at, axis][:, None]
-        # each arc's points are one run of rows of `out`: one copy of the run per arc
-        _blocks(out, angle.shape[1])[piece_start[arcs[at]]] = points.reshape(len(at), -1).view(_block(angle.shape[1]))[:, 0]
+        u = np.linspace(0.0, 1.0, count + 1)[None, k0:]
+        flat = not (e1[group, 2].any() or e2[group, 2].any())
+        per = max(1, _CHUNK // width)
+        for start in range(0, len(group), per):
+            at = group[start:start + per]
+            _arc_points(out, piece_start[arcs[at]], u, s[arcs[at]], e1[at], e2[at], radius[at], center[at], flat,
+                        buffers)
+
+
+_CHUNK = 1 << 14  # points of arcs computed at once
+
+
+def _arc_points(out, rows, u, sweep, e1, e2, radius, center, flat, buffers):
+    """The points u (1, w) of arcs (m of them) into `out`, arc j at rows[j] .. rows[j] + w - 1."""
+    m, w = len(rows), u.shape[1]
+    (angle, cos, sin, term), block = (b[:m * w].reshape(m, w) for b in buffers[0]), buffers[1][:3 * m * w]
+    np.multiply(u, sweep[:, None], out=angle)
+    np.cos(angle, out=cos)
+    np.sin(angle, out=sin)
+    # coordinate by coordinate into the (m, w, 3) block: rows of w samples are long inner loops
+    points = block.reshape(m, w, 3)
+    if flat:  # arcs in planes z = const: 0 cos + 0 sin, times r, plus the centre's z is that z
+        points[:, :, 2] = center[:, 2][:, None]
+    for axis in range(2 if flat else 3):
+        x = points[:, :, axis]
+        np.multiply(cos, e1[:, axis][:, None], out=x)
+        np.multiply(sin, e2[:, axis][:, None], out=term)
+        x += term
+        x *= radius[:, None]
+        x += center[:, axis][:, None]
+    # each arc's points are one run of rows of `out`: one copy of the run per arc
+    _blocks(out, w)[rows] = block.reshape(m, -1).view(_block(w))[:, 0]
 
 
 def _made(cls, count: int, **fields) -> list:
