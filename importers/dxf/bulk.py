@@ -197,8 +197,9 @@ def _lw_pieces(pieces: _Pieces, lw, entity_index, owners) -> None:
     nrm = np.zeros((n, 3))
     r = np.zeros(n)
     s = np.zeros(n)
-    line_at = np.searchsorted(kept, li)
-    arc_at = np.searchsorted(kept, ai)
+    # kept pieces in edge order: the lines are the kept edges of kind 0, the arcs those of kind 1
+    line_at = np.flatnonzero(kind == 0)
+    arc_at = np.flatnonzero(kind)
     p[line_at], q[line_at] = p_line, q_line
     p[arc_at], c[arc_at], nrm[arc_at], r[arc_at], s[arc_at] = start, center, normal, radius, sweep
     pieces.add(owners[edge_of[kept]], kind, p, q, c, nrm, r, s)
@@ -211,12 +212,14 @@ _MAKER_CODE = {batch._make_line_row: _BATCH_LINE, batch._make_arc_row: _BATCH_AR
 
 
 def _gather(curves):
-    """The group's curves -> (local piece table or None, composite flags, curves left to build one by one).
+    """The group's curves -> (local piece table or None, composite flags, curves left to build one by
+    one, the curves' instance dicts).
 
     Each curve's proto says how the per-curve path would build it (`proto[4](proto[5], ...)`);
     the batch pass's protos point into its shared tables (row i of the LINE rows, say)."""
     pieces = _Pieces()
-    protos = list(map(itemgetter("_proto"), map(vars, curves)))
+    dicts = list(map(vars, curves))
+    protos = list(map(itemgetter("_proto"), dicts))
     makers = list(map(itemgetter(4), protos))
     datas = list(map(itemgetter(5), protos))
     code = np.fromiter(map(_MAKER_CODE.get, makers, repeat(_ONE_BY_ONE)), dtype=np.int8, count=len(curves))
@@ -289,7 +292,7 @@ def _gather(curves):
                     sw.append(sweep)
         pieces.add(owner, kind, p, q, c, nrm, r, sw)
     alone = np.flatnonzero(code == _ONE_BY_ONE).tolist()
-    return (pieces.table(len(curves)) if pieces.parts else None), composite, alone
+    return (pieces.table(len(curves)) if pieces.parts else None), composite, alone, dicts
 
 
 def _unit_rows(v: np.ndarray) -> np.ndarray:
@@ -359,14 +362,15 @@ def _arc_counts(r, s, tol):
 
 
 def build_group(curves, place, tol: float) -> None:
-    table, composite, alone = _gather(curves)
+    table, composite, alone, dicts = _gather(curves)
     if table is not None:
-        _build_pieces(curves, table, composite, place, tol)
+        _build_pieces(dicts, table, composite, place, tol)
     for k in alone:  # kinds the table does not take: the per-curve path, as it is
         curves[k].points_mm  # noqa: B018 - builds primitive and flattening
 
 
-def _build_pieces(curves, table, composite, place, tol):
+def _build_pieces(dicts, table, composite, place, tol):
+    """Primitives and flattenings of the curves whose instance dicts are `dicts`, from their pieces."""
     matrix, scale = place
     owner = table[0]
     kind, p, q, c, nrm, r, s, axes = _placed(table, matrix, scale)
@@ -403,8 +407,8 @@ def _build_pieces(curves, table, composite, place, tol):
     piece_at = np.flatnonzero(first_piece)
     point_of = piece_start[:-1][first_piece]
     # owners is every curve of the group, in order, unless some kind went one by one
-    placed = curves if len(owners) == len(curves) else list(map(curves.__getitem__, owners.tolist()))
-    dicts = list(map(vars, placed))
+    if len(owners) != len(dicts):
+        dicts = list(map(dicts.__getitem__, owners.tolist()))
     parts = list(map(out.__getitem__, map(slice, point_of.tolist(), point_of[1:].tolist() + [total])))
     whole = composite[owners]
     primitives = np.empty(len(owners), dtype=object)
