@@ -255,7 +255,7 @@ def test_a_built_drawing_is_freed_when_dropped(tmp_path):
             gc.enable()
 
 
-def _shared_points_drawing() -> str:
+def _shared_normals_drawing() -> str:
     """Enough plain entities for the batch pass: zero-length lines whose ends differ only in the
     sign of a zero, polylines open and closed (lines and bulge arcs of both turns), arcs."""
     entities = ""
@@ -268,39 +268,36 @@ def _shared_points_drawing() -> str:
     return dxf(entities, header=mm_header())
 
 
-def test_pieces_share_read_only_points_only_where_the_bits_are_equal(tmp_path):
-    """A line's end is stored as the next piece's start (the first piece's, for a closing
-    line) only when the two have the same bits: a -0.0 end stays -0.0, and every stored
-    point is read-only whether it is shared or not."""
+def test_arcs_share_one_read_only_normal_per_value_and_line_ends_keep_their_bits(tmp_path):
+    """The bulk build gives the arcs of a group one normal array per normal value (same bits):
+    +Z for the ARCs and the left-turning bulges, -Z for the right-turning ones. Every stored
+    point is read-only, shared or not, and a line's ends are the drawing's numbers to the bit
+    (a -0.0 end stays -0.0 beside its +0.0 start)."""
     path = tmp_path / "shared.dxf"
-    path.write_text(_shared_points_drawing(), encoding="ascii", newline="\n")
+    path.write_text(_shared_normals_drawing(), encoding="ascii", newline="\n")
     drawing, alone = read_dxf(path), read_dxf(path)
     drawing.curves[0].points_mm  # noqa: B018 - the whole group at once, by the bulk build
     assert all("_primitive" in c.__dict__ for c in drawing.curves)
-    signed = shared = 0
+    signed, normals = 0, {}
     for fast, slow in zip(drawing.curves, alone.curves, strict=True):
         reference = bulk.one_by_one(slow)
         assert _fields_apart(fast.primitive, reference) <= TOL_MM, fast.source
         pieces = fast.primitive.pieces if isinstance(fast.primitive, Composite) else (fast.primitive,)
         expected = reference.pieces if isinstance(reference, Composite) else (reference,)
-        for k, (piece, oracle) in enumerate(zip(pieces, expected)):
+        for piece, oracle in zip(pieces, expected, strict=True):
             for item in dataclasses.fields(piece):
                 value = getattr(piece, item.name)
                 if isinstance(value, np.ndarray):
                     assert not value.flags.writeable
                     with pytest.raises(ValueError):
                         value[0] = 1.0
-                    if isinstance(piece, Line):  # a line's ends are the drawing's numbers: bitwise
+                    if isinstance(piece, Line):
                         assert value.tobytes() == getattr(oracle, item.name).tobytes(), fast.source
-            if isinstance(piece, Line):
-                after = pieces[k + 1] if k + 1 < len(pieces) else pieces[0]
-                if piece.p1 is after.start:
-                    shared += 1
-                    assert piece.p1.tobytes() == after.start.tobytes()
-                if np.signbit(piece.p1).any():
-                    signed += 1
-                    assert not np.signbit(piece.p0).any() and piece.p1 is not piece.p0
-    assert signed == 30  # the -0.0 ends, each kept apart from its +0.0 start
-    # each polyline's first line (then an arc or a line), the second line of the even ones (then an
-    # arc), the closing line of every third (then the first piece), the zero-length lines' equal ends
-    assert shared == 30 + 15 + 10 + 30
+            if isinstance(piece, Line) and np.signbit(piece.p1).any():
+                signed += 1
+                assert not np.signbit(piece.p0).any()
+            if hasattr(piece, "normal"):
+                assert float(piece.normal @ oracle.normal) == 1.0  # the same unit normal
+                normals.setdefault(piece.normal.tobytes(), set()).add(id(piece.normal))
+    assert signed == 30  # the -0.0 ends
+    assert [len(ids) for ids in normals.values()] == [1, 1]  # +Z and -Z, one array each

@@ -401,7 +401,7 @@ def _build_pieces(dicts, table, composite, place, tol):
         out[piece_start[j]:piece_start[j + 1]] = points[skip[j]:]
     out.setflags(write=False)
     # the primitives: one object per piece, made as the dataclasses would (validated data)
-    prims = _piece_objects(kind, p, q, c, nrm, r, s, others, first_piece)
+    prims = _piece_objects(kind, p, q, c, nrm, r, s, others)
     # curve k owns pieces [piece_of[k], piece_of[k + 1]) and points [point_of[k], point_of[k + 1])
     owners = owner[first_piece]
     piece_at = np.flatnonzero(first_piece)
@@ -507,61 +507,42 @@ def _same_bits(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return (a[:, 0] == b[:, 0]) & (a[:, 1] == b[:, 1]) & (a[:, 2] == b[:, 2])
 
 
-def _objects(items: list) -> np.ndarray:
-    """A one-dimensional object array of `items` (arrays among them stay items)."""
-    return np.fromiter(items, dtype=object, count=len(items))
-
-
-def _row_views(rows: np.ndarray) -> list:
-    """One read-only (3,) view per row of a fresh copy of `rows`."""
-    rows = np.array(rows)
+def _read_only(rows: np.ndarray) -> np.ndarray:
     rows.setflags(write=False)
-    return list(rows)
+    return rows
 
 
-def _piece_objects(kind, p, q, c, nrm, r, s, others, first_piece) -> np.ndarray:
-    """Line and Arc objects of the pieces (the Ellipses from `others`), an object array.
+def _shared_normals(normal: np.ndarray) -> list:
+    """One read-only (3,) array per row of `normal`, rows with the same bits sharing one (the few
+    normals of a group: +Z and -Z in a plane drawing). Read-only, the sharing shows only in `is`."""
+    views = np.empty(len(normal), dtype=object)
+    left = np.arange(len(normal))
+    for _ in range(8):
+        if not len(left):
+            break
+        same = _same_bits(normal[left], np.broadcast_to(normal[left[0]], (len(left), 3)))
+        one = _read_only(normal[left[0]].copy())
+        views[left[same]] = [one] * int(same.sum())
+        left = left[~same]
+    if len(left):  # more than eight normals: the rest one by one
+        rest = list(_read_only(normal[left]))
+        views[left] = np.fromiter(rest, dtype=object, count=len(rest))
+    return views.tolist()
 
-    Their points are read-only row views, one per value where pieces meet: a line's end is
-    the view of the next piece's start (or, the last piece of a curve, its first piece's
-    start) when the two have the same bits, and arcs with the same normal share its view.
-    The arrays are read-only, so sharing them shows in nothing but `is`."""
-    n_pieces = len(kind)
-    prims = np.empty(n_pieces, dtype=object)
-    starts = _row_views(p)  # a line's p0, an arc's start_point
+
+def _piece_objects(kind, p, q, c, nrm, r, s, others) -> np.ndarray:
+    """Line and Arc objects of the pieces (the Ellipses from `others`), an object array; their
+    points are read-only row views."""
+    prims = np.empty(len(kind), dtype=object)
     lines = np.flatnonzero(kind == _LINE)
     if len(lines):
-        # the piece after each one in its curve, the first piece after the last
-        first_of = np.maximum.accumulate(np.where(first_piece, np.arange(n_pieces), 0))
-        after = np.arange(1, n_pieces + 1)
-        last = np.append(first_piece[1:], True)
-        after[last] = first_of[last]
-        meet = after[lines]
-        shared = _same_bits(np.take(q, lines, axis=0), np.take(p, meet, axis=0))
-        ends = np.empty(len(lines), dtype=object)
-        starts_array = _objects(starts)
-        ends[shared] = starts_array[meet[shared]]
-        own = np.flatnonzero(~shared)
-        if len(own):
-            ends[own] = _objects(_row_views(np.take(q, lines[own], axis=0)))
-        prims[lines] = _made(Line, len(lines), p0=starts_array[lines].tolist(), p1=ends.tolist())
-    else:
-        starts_array = _objects(starts)
+        p0, p1 = (_read_only(np.take(a, lines, axis=0)) for a in (p, q))
+        prims[lines] = _made(Line, len(lines), p0=list(p0), p1=list(p1))
     arcs = np.flatnonzero(kind == _ARC)
     if len(arcs):
-        normal = np.take(nrm, arcs, axis=0)
-        normals = np.empty(len(arcs), dtype=object)
-        left = np.arange(len(arcs))
-        for _ in range(8):  # the few normals of a group (+Z and -Z in a plane drawing) shared
-            if not len(left):
-                break
-            same = _same_bits(normal[left], np.broadcast_to(normal[left[0]], (len(left), 3)))
-            normals[left[same]] = _objects(_row_views(normal[left[0]][None]) * int(same.sum()))
-            left = left[~same]
-        if len(left):
-            normals[left] = _objects(_row_views(normal[left]))
-        prims[arcs] = _made(Arc, len(arcs), center=_row_views(np.take(c, arcs, axis=0)), normal=normals.tolist(),
-                            radius=r[arcs].tolist(), start_point=starts_array[arcs].tolist(), sweep=s[arcs].tolist())
+        start, center = (_read_only(np.take(a, arcs, axis=0)) for a in (p, c))
+        prims[arcs] = _made(Arc, len(arcs), center=list(center), normal=_shared_normals(np.take(nrm, arcs, axis=0)),
+                            radius=r[arcs].tolist(), start_point=list(start), sweep=s[arcs].tolist())
     for j, (ellipse, _) in others.items():
         prims[j] = ellipse
     return prims
