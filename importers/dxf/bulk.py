@@ -522,7 +522,7 @@ def _shared_normals(normal: np.ndarray) -> list:
             break
         same = _same_bits(normal[left], np.broadcast_to(normal[left[0]], (len(left), 3)))
         one = _read_only(normal[left[0]].copy())
-        views[left[same]] = [one] * int(same.sum())
+        views[left[same]] = np.fromiter(repeat(one, int(same.sum())), dtype=object, count=int(same.sum()))
         left = left[~same]
     if len(left):  # more than eight normals: the rest one by one
         rest = list(_read_only(normal[left]))
