@@ -3,8 +3,9 @@
 The figures are medians of `--repeat` runs (the 10,000-seam compile: `--large-repeat`, default 1, as one run
 takes minutes). Compiles and whole DXF loads run in child processes; a compile's peak RSS is the child's own
 (VmHWM, which starts afresh at exec).
-Keys (null for a measure left out with --skip): dxf_mb_per_s, dxf_ratio_to_line_split, dxf_read_s,
-dxf_load_s (read_dxf, then every primitive built),
+Keys (null for a measure left out with --skip): dxf_mb_per_s and dxf_ratio_to_line_split (read_dxf
+repeated in this process, against the bare line split), dxf_read_s and dxf_load_s (read_dxf alone, and
+read_dxf then every primitive built, both timed in the same fresh child processes),
 ik_poses_per_s (all 8 branches, one core, per CPU second), plan_seams_per_s (1,000 seams, collision on),
 compile_s and peak_rss_mb ({"10", "100", "1000", "10000"}: the generated part, DXF -> RAPID, collision on;
 null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time), machine.
@@ -79,10 +80,10 @@ def bench_dxf(config: Config, tmp: Path) -> dict:
     m = bench_dxf.measure(path, config.repeat)
     path.unlink()
     log(f"dxf: {m['size_mb']:.1f} MB, read_dxf {m['read_s']:.2f} s ({m['size_mb'] / m['read_s']:.1f} MB/s, "
-        f"{m['read_s'] / m['bare_s']:.2f}x the bare split), whole load {m['load_s']:.2f} s "
-        f"({m['load_s'] / m['read_s']:.2f}x read_dxf)")
+        f"{m['read_s'] / m['bare_s']:.2f}x the bare split); in fresh processes: read_dxf {m['cold_read_s']:.2f} s, "
+        f"whole load {m['load_s']:.2f} s ({m['load_s'] / m['cold_read_s']:.2f}x read_dxf)")
     return {"dxf_mb_per_s": m["size_mb"] / m["read_s"], "dxf_ratio_to_line_split": m["read_s"] / m["bare_s"],
-            "dxf_read_s": m["read_s"], "dxf_load_s": m["load_s"]}
+            "dxf_read_s": m["cold_read_s"], "dxf_load_s": m["load_s"]}
 
 
 def bench_ik(config: Config) -> dict:

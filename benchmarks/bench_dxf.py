@@ -84,7 +84,11 @@ def build_every_primitive(drawing) -> None:
 def measure(path: Path, repeat: int) -> dict:
     """Medians (wall and CPU s) of the bare splits, read_dxf, and the whole load (read_dxf, then every
     primitive built and flattened), each load in a fresh child process (the primitives are cached
-    on the curves, so a second build in one process would measure nothing)."""
+    on the curves, so a second build in one process would measure nothing).
+
+    `read_s` is read_dxf repeated in this process (its heap warm, like the bare splits it is compared
+    with); `cold_read_s` is the read_dxf part of each fresh child's load, the first read of a
+    process as a CLI run makes it, so `load_s / cold_read_s` compares two figures of the same runs."""
     def bare():
         return len(path.read_bytes().decode("cp1252").split("\n"))
 
@@ -102,7 +106,8 @@ def measure(path: Path, repeat: int) -> dict:
             "bytes_s": t_bytes, "bytes_cpu_s": c_bytes, "read_s": t_read, "read_cpu_s": c_read,
             "load_s": statistics.median(r["load_s"] for r in loads),
             "load_cpu_s": statistics.median(r["load_cpu_s"] for r in loads),
-            "build_s": statistics.median(r["build_s"] for r in loads)}
+            "build_s": statistics.median(r["build_s"] for r in loads),
+            "cold_read_s": statistics.median(r["read_s"] for r in loads)}
 
 
 def _load_once(path: Path) -> dict:
@@ -111,7 +116,7 @@ def _load_once(path: Path) -> dict:
     read = time.perf_counter() - start
     build_every_primitive(drawing)
     return {"load_s": time.perf_counter() - start, "load_cpu_s": time.process_time() - start_cpu,
-            "build_s": time.perf_counter() - start - read}
+            "build_s": time.perf_counter() - start - read, "read_s": read}
 
 
 def main(argv=None) -> int:
@@ -137,12 +142,14 @@ def main(argv=None) -> int:
     for name, wall, cpu in (("bare read + decode + split('\\n')", m["bare_s"], m["bare_cpu_s"]),
                             ("bare read + bytes split", m["bytes_s"], m["bytes_cpu_s"]),
                             ("read_dxf", m["read_s"], m["read_cpu_s"]),
+                            ("read_dxf, first in a fresh process", m["cold_read_s"], math.nan),
                             ("read_dxf + every primitive built", m["load_s"], m["load_cpu_s"])):
         print(f"{name:34s} {wall:8.3f} {size_mb / wall:7.1f} {cpu:8.3f} {size_mb / cpu:7.1f}")
     print(f"ratio read_dxf / bare text split: wall {m['read_s'] / m['bare_s']:.2f}, CPU "
           f"{m['read_cpu_s'] / m['bare_cpu_s']:.2f} (goal <= 3)")
-    print(f"whole load / read_dxf: {m['load_s'] / m['read_s']:.2f} (goal <= 2); building every primitive and "
-          f"flattening {m['build_s']:.2f} s ({m['curves'] / m['build_s'] / 1e3:.0f} k curves/s)")
+    print(f"whole load / read_dxf, both in fresh processes: {m['load_s'] / m['cold_read_s']:.2f} (goal <= 2; "
+          f"{m['load_s'] / m['read_s']:.2f} against the warm read_dxf); building every primitive and flattening "
+          f"{m['build_s']:.2f} s ({m['curves'] / m['build_s'] / 1e3:.0f} k curves/s)")
     return 0 if math.isfinite(m["read_s"]) else 1
 
 
