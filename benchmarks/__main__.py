@@ -8,7 +8,9 @@ repeated in this process, against the bare line split), dxf_read_s and dxf_load_
 read_dxf then every primitive built, both timed in the same fresh child processes),
 ik_poses_per_s (all 8 branches, one core, per CPU second), plan_seams_per_s (1,000 seams, collision on),
 compile_s and peak_rss_mb ({"10", "100", "1000", "10000"}: the generated part, DXF -> RAPID, collision on;
-null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time), machine.
+null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time),
+batch_two_process_ceiling (`batch --jobs 1` time / the time of its two halves run as two independent
+`--jobs 1` batches at once: what two cores of this machine give without any pool), machine.
 """
 
 from __future__ import annotations
@@ -156,16 +158,35 @@ def bench_batch(config: Config, tmp: Path) -> dict:
         path = tmp / f"batch_{k}.dxf"
         bench_plan.generated_drawing(config.batch_seams, seed=100 + k).write(path)
         inputs.append(str(path))
-    times = {1: [], 2: []}
+    times = {1: [], 2: [], "halves": []}
+    half = len(inputs) // 2
     for _ in range(config.repeat):
         for jobs in (1, 2):  # alternate, so both see the same machine load
             wall, _, _ = child(["-m", "cad2robot", "batch", *inputs, "--robot", "irb1400", "-o",
                                 str(tmp / f"batch_out_{jobs}"), "--jobs", str(jobs)])
             times[jobs].append(wall)
+        if half:  # the machine's own ceiling: the two halves as two independent one-process batches at once
+            times["halves"].append(_two_at_once([
+                ["-m", "cad2robot", "batch", *part, "--robot", "irb1400", "-o", str(tmp / f"batch_half_{k}"),
+                 "--jobs", "1"] for k, part in enumerate((inputs[:half], inputs[half:]))]))
     one, two = statistics.median(times[1]), statistics.median(times[2])
+    ceiling = one / statistics.median(times["halves"]) if times["halves"] else None
     log(f"batch: {config.batch_drawings} drawings of {config.batch_seams} seams: --jobs 1 {one:.2f} s, "
-        f"--jobs 2 {two:.2f} s ({one / two:.2f}x)")
-    return {"batch_speedup_2_jobs": one / two}
+        f"--jobs 2 {two:.2f} s ({one / two:.2f}x); two independent --jobs 1 halves at once: "
+        + ("-" if ceiling is None else f"{one / ceiling:.2f} s ({ceiling:.2f}x, what 2 cores give with no pool)"))
+    return {"batch_speedup_2_jobs": one / two, "batch_two_process_ceiling": ceiling}
+
+
+def _two_at_once(argvs: list[list[str]]) -> float:
+    """Wall time until both `python argv...` have ended, started together."""
+    start = time.perf_counter()
+    procs = [subprocess.Popen([sys.executable, *argv], stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, cwd=REPO)
+             for argv in argvs]
+    for proc, argv in zip(procs, argvs):
+        err = proc.communicate()[1]
+        if proc.returncode != 0:
+            raise RuntimeError(f"{' '.join(argv)} exited {proc.returncode}: {err.decode(errors='replace')[-500:]}")
+    return time.perf_counter() - start
 
 
 def machine() -> dict:
@@ -181,7 +202,7 @@ MEASURES = {
     "ik": ("ik_poses_per_s",),
     "plan": ("plan_seams_per_s",),
     "compile": ("compile_s", "peak_rss_mb"),
-    "batch": ("batch_speedup_2_jobs",),
+    "batch": ("batch_speedup_2_jobs", "batch_two_process_ceiling"),
 }
 
 

@@ -17,7 +17,7 @@ if str(REPO) not in sys.path:
     sys.path.insert(0, str(REPO))
 
 KEYS = ("dxf_mb_per_s", "dxf_ratio_to_line_split", "dxf_read_s", "dxf_load_s", "ik_poses_per_s", "plan_seams_per_s",
-        "compile_s", "peak_rss_mb", "batch_speedup_2_jobs")
+        "compile_s", "peak_rss_mb", "batch_speedup_2_jobs", "batch_two_process_ceiling")
 
 
 def test_the_last_line_is_json_with_every_key(monkeypatch, capsys):
