@@ -28,6 +28,14 @@ NORMALS = ((0.0, 0.0, 1.0), (0.0, 0.0, -1.0), (0.3, -0.2, 0.9), (1.0, 0.0, 0.0),
 BULGES = (0.0, 0.5, -0.5, 1.0, -1.0, 3.0, -2.5, 1e-9, -1e-9, 1e-11, 2e-13, -0.02)
 
 
+@pytest.fixture(autouse=True)
+def every_group_in_bulk(monkeypatch, request):
+    """The comparisons build every group in bulk, the small ones too (their blocks hold few curves);
+    the test of the threshold itself keeps the shipped value."""
+    if "shipped_threshold" not in request.keywords:
+        monkeypatch.setattr(bulk, "BULK_MIN_CURVES", 1)
+
+
 def _mix(w: DxfWriter, rng: random.Random, layer: str, count: int, bulge_choices=BULGES) -> None:
     """`count` rounds of every kind the writer has, with the edge cases among them."""
     for k in range(count):
@@ -301,3 +309,26 @@ def test_arcs_share_one_read_only_normal_per_value_and_line_ends_keep_their_bits
                 normals.setdefault(piece.normal.tobytes(), set()).add(id(piece.normal))
     assert signed == 30  # the -0.0 ends
     assert [len(ids) for ids in normals.values()] == [1, 1]  # +Z and -Z, one array each
+
+
+@pytest.mark.shipped_threshold
+def test_a_group_of_few_curves_is_built_one_by_one_and_a_big_one_in_bulk(tmp_path):
+    """Below bulk.BULK_MIN_CURVES a group's curves are built each on its own first use (the bulk build's
+    fixed cost is more than it saves on a few curves); from it on, one access builds the whole group.
+    Either way the curves are what the per-curve makers give."""
+    small, big = bulk.BULK_MIN_CURVES - 1, bulk.BULK_MIN_CURVES
+    for count, whole_group in ((small, False), (big, True)):
+        w = DxfWriter("mm")
+        for k in range(count):
+            w.line("PLATE", (0.0, 10.0 * k, 0.0), (100.0, 10.0 * k, 1.0))
+        path = tmp_path / f"lines_{count}.dxf"
+        w.write(path)
+        drawing = read_dxf(path)
+        assert len(drawing.curves) == count
+        drawing.curves[0].points_mm  # noqa: B018
+        built = ["_points" in c.__dict__ for c in drawing.curves]
+        assert built == [True] + [whole_group] * (count - 1), (count, built)
+        for curve in drawing.curves:
+            reference = bulk.one_by_one(curve)
+            assert _fields_apart(curve.primitive, reference) == 0.0
+            assert np.array_equal(curve.points_mm, [reference.p0, reference.p1])

@@ -27,6 +27,12 @@ _new = object.__new__
 _LINE, _ARC, _OTHER = 0, 1, 2  # piece kinds (_OTHER: an arc placed as an ellipse, built one by one)
 
 
+# Below this many curves a group's curves are built one by one, on first use: the bulk build's
+# fixed cost (about 0.2 ms a group) is more than what it saves on a few curves. A drawing of 8,192
+# placements of a one-line block loaded in 1.74 s CPU with every group built in bulk, 0.47 s one by one.
+BULK_MIN_CURVES = 8
+
+
 class Group:
     """Curves placed by one `emit_all` call: `place` = (matrix or None, scale), `tol` = chord
     tolerance (mm), `where` = (file, block path) for their `Source`."""
@@ -48,7 +54,8 @@ class Group:
         collecting = gc.isenabled()
         gc.disable()  # one object per piece and no cycles: the collector would only re-scan them
         try:
-            build_group(self.curves, self.place, self.tol)
+            if len(self.curves) >= BULK_MIN_CURVES:
+                build_group(self.curves, self.place, self.tol)
         except (ValueError, ArithmeticError):
             pass  # what is left unset is built one by one, which names the curve it fails on
         finally:
