@@ -99,24 +99,25 @@ def cell_bytes(cell) -> bytes:
     return buffer.getvalue()
 
 
+def _set_environment(values: dict) -> None:
+    """os.environ[name] = value for each item, the name removed where the value is None."""
+    for name, value in values.items():
+        if value is None:
+            os.environ.pop(name, None)
+        else:
+            os.environ[name] = value
+
+
 @contextlib.contextmanager
 def _environment(values: dict):
     """The client's values of the variables that change program bytes, for the time of one job (a Dask
     worker's own environment may differ; the local pool has them already)."""
     before = {name: os.environ.get(name) for name in values}
     try:
-        for name, value in values.items():
-            if value is None:
-                os.environ.pop(name, None)
-            else:
-                os.environ[name] = value
+        _set_environment(values)
         yield
     finally:
-        for name, value in before.items():
-            if value is None:
-                os.environ.pop(name, None)
-            else:
-                os.environ[name] = value
+        _set_environment(before)
 
 
 def run_job(job: Job) -> JobResult:
