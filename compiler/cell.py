@@ -5,7 +5,7 @@ Every field is validated here and converted to SI once; errors are `CellError` n
 
 from __future__ import annotations
 
-import dataclasses
+import json
 import math
 import tomllib
 from dataclasses import dataclass
@@ -17,95 +17,81 @@ import numpy as np
 
 from compiler.errors import CellError
 from compiler.constraints import CONSTRAINTS
-from compiler.program import ArcControl, Cell, CollisionSettings, Fixture, ToolData, TorchBody
-from compiler.settings import Field, PlanSettings
+from compiler.program import ArcControl, Cell, CollisionSettings, Fixture, KeyOrigin, ToolData, TorchBody
+from compiler.settings import CellKey, Field, PlanSettings, declared_keys
 from cad2robot.core.units import DEG, MM, deg_to_rad, mm_to_m
 from importers.errors import InputError
 from importers.labels import parse_label
-from importers.seams import SeamSettings
+from importers.seams import (DEFAULT_MAX_ANGLE_DEG, DEFAULT_MIN_ANGLE_DEG, DEFAULT_MIN_LENGTH_MM, DEFAULT_SETBACK_MM,
+                              DEFAULT_SPLIT_DEG, SeamSettings)
 from cad2robot.core.spatial import rotation_from_euler_zyx as euler_zyx_to_matrix
 from cad2robot.core.spatial import rotation_from_quaternion_wxyz as quat_to_matrix
 
 CELL_DIR = "data/cells"
 
 
+
+def _key(section: str, key: str, kind: str, lo: float | None = None, hi: float | None = None, **more) -> CellKey:
+    return CellKey(section, key, Field(kind, lo, hi, **more))
+
+
+# The keys that fill no one record field: a pose is made of two, the robot's limits of three, the
+# home position is required. Every other key is declared on the record field it fills
+# (compiler/settings.py PlanSettings, compiler/program.py), or by its constraint (compiler/constraints/).
+LOADER_KEYS = (
+    _key("", "robot", "string"),
+    _key("", "name", "string"),  # default: the file's stem
+    _key("", "base", "string"),  # the robot whose default cell gives every key this file leaves out
+    _key("tool", "name", "string", default="tWeldGun"),
+    _key("tool", "tcp_mm", "vec3", default=(0.0, 0.0, 0.0), unit="mm"),
+    _key("tool", "tcp_quat", "vec4"),  # default (with no tcp_euler_zyx_deg either): identity
+    _key("tool", "tcp_euler_zyx_deg", "vec3", unit="deg"),
+    _key("tool", "mass_kg", "number", 0.0, 100.0, default=1.0, unit="kg"),
+    _key("tool", "cog_mm", "vec3", default=(0.0, 0.0, 0.0), unit="mm"),
+    _key("wobj", "origin_mm", "vec3", default=(0.0, 0.0, 0.0), unit="mm"),
+    _key("wobj", "quat", "vec4"),
+    _key("wobj", "euler_zyx_deg", "vec3", unit="deg"),
+    _key("home", "joints_deg", "vec6", unit="deg"),  # required
+    _key("joints", "velocity_deg_s", "vec6", unit="deg/s"),  # default: the robot data's
+    _key("joints", "acceleration_deg_s2", "vec6", unit="deg/s^2"),
+    _key("joints", "limits_deg", "limits6", unit="deg"),
+)
+# [seams] -> importers.seams.SeamSettings, whose defaults (in file units) importers/seams.py owns:
+# an importer cannot import compiler/, so its record cannot carry the declaration
+SEAM_KEYS = {
+    "label": _key("seams", "default_label", "string"),
+    "min_angle_rad": _key("seams", "min_angle_deg", "number", 1.0, 179.0, default=DEFAULT_MIN_ANGLE_DEG,
+                          unit="deg"),
+    "max_angle_rad": _key("seams", "max_angle_deg", "number", 1.0, 179.0, default=DEFAULT_MAX_ANGLE_DEG,
+                          unit="deg"),
+    "min_length_m": _key("seams", "min_length_mm", "number", 0.0, 100000.0, default=DEFAULT_MIN_LENGTH_MM,
+                         unit="mm"),
+    "split_rad": _key("seams", "corner_deg", "number", 1.0, 180.0, default=DEFAULT_SPLIT_DEG, unit="deg"),
+    "setback_m": _key("seams", "corner_setback_mm", "number", 0.1, 1000.0, default=DEFAULT_SETBACK_MM,
+                      unit="mm"),
+}
+SECTIONS = ("", "tool", "wobj", "home", "torch", "thresholds", "joints", "sampling", "arc", "weld", "collision",
+            "seams")
+# every key of the file, "section.key" -> its declaration (a CellKey, or a constraint's Threshold)
+KEYS: dict = {key.dotted: key for key in (
+    *LOADER_KEYS,
+    *declared_keys(PlanSettings).values(),
+    *declared_keys(ArcControl).values(),
+    *declared_keys(CollisionSettings).values(),
+    *declared_keys(Cell).values(),
+    *SEAM_KEYS.values(),
+    *(c.setting for c in CONSTRAINTS if c.setting is not None),
+)}
 # section -> key -> field. Everything the file may say; anything else is a typo and is refused.
-SCHEMA: dict[str, dict[str, Field]] = {
-    "": {"robot": Field("string"), "name": Field("string")},
-    "tool": {
-        "name": Field("string"),
-        "tcp_mm": Field("vec3"),
-        "tcp_quat": Field("vec4"),
-        "tcp_euler_zyx_deg": Field("vec3"),
-        "mass_kg": Field("number", 0.0, 100.0),
-        "cog_mm": Field("vec3"),
-        "number": Field("int", 0, 64),
-    },
-    "wobj": {
-        "name": Field("string"),
-        "origin_mm": Field("vec3"),
-        "quat": Field("vec4"),
-        "euler_zyx_deg": Field("vec3"),
-        "user_frame": Field("int", 0, 64),
-    },
-    "home": {"joints_deg": Field("vec6")},
-    "torch": {
-        "work_angle_deg": Field("number", -60.0, 60.0),
-        "travel_angle_deg": Field("number", -45.0, 45.0),
-        "turn_deg": Field("number", 0.0, 180.0),
-        "turn_step_deg": Field("number", 1.0, 90.0),
-        "turn_rate_deg_per_mm": Field("number", 0.01, 90.0),
-        "approach_mm": Field("number", 1.0, 1000.0),
-        "retract_mm": Field("number", 1.0, 1000.0),
-        "approach_speed_mm_s": Field("number", 1.0, 1000.0),
-    },
-    "thresholds": {},  # filled from the constraints (compiler/constraints/): each declares its own key
-    "joints": {
-        "velocity_deg_s": Field("vec6"),
-        "acceleration_deg_s2": Field("vec6"),
-        "limits_deg": Field("limits6"),
-        "joint_move_speed_ratio": Field("number", 0.01, 1.0),
-    },
-    "sampling": {
-        "max_step_mm": Field("number", 0.01, 1.0),
-        "max_step_deg": Field("number", 0.01, 1.0),
-        "time_step_ms": Field("number", 0.5, 100.0),
-        "ramp_mm": Field("number", 0.01, 1.99),
-        "air_acceleration_m_s2": Field("number", 0.01, 100.0),
-        "corner_deg": Field("number", 0.1, 30.0),
-        "face_tolerance_mm": Field("number", 0.001, 10.0),
-    },
-    "arc": {
-        "flavour": Field("string"),
-        "arc_on_output": Field("string"),
-        "current_output": Field("string"),
-        "voltage_output": Field("string"),
-        "wire_feed_output": Field("string"),
-        "arc_ok_input": Field("string"),
-        "schedule_base": Field("int", 0, 9999),
-    },
+SCHEMA: dict[str, dict[str, Field]] = {section: {} for section in SECTIONS}
+for _declared in sorted(KEYS.values(), key=lambda k: SECTIONS.index(k.section) if k.section in SECTIONS else 99):
+    SCHEMA.setdefault(_declared.section, {})[_declared.key] = _declared.field
+# keys that only one target reads moved to its [targets.<name>] table: the old spelling says where
+MOVED = {
+    "tool.number": "[targets.inform] tool_number",
+    "wobj.user_frame": "[targets.inform] user_frame",
+    "arc.flavour": "[targets.rapid] arc_flavour (an S4C+: [targets.rapid-s4c] arc_flavour)",
 }
-SCHEMA["weld"] = {  # what may be done to a weld the robot cannot make in one go
-    "allow_restarts": Field("bool"),
-    "restart_overlap_mm": Field("number", 0.0, 100.0),
-}
-SCHEMA["collision"] = {
-    "enabled": Field("bool"),
-    "nozzle_exempt_mm": Field("number", 0.0, 100.0),
-    "detour_height_mm": Field("number", 0.0, 2000.0),
-    "clearance_plane_mm": Field("number", -10000.0, 10000.0),
-}
-SCHEMA["seams"] = {  # --detect-seams (importers/seams.py, docs/seams.md)
-    "default_label": Field("string"),
-    "min_angle_deg": Field("number", 1.0, 179.0),
-    "max_angle_deg": Field("number", 1.0, 179.0),
-    "min_length_mm": Field("number", 0.0, 100000.0),
-    "corner_deg": Field("number", 1.0, 180.0),
-    "corner_setback_mm": Field("number", 0.1, 1000.0),
-}
-for _c in CONSTRAINTS:
-    if _c.setting is not None:
-        SCHEMA.setdefault(_c.setting.section, {})[_c.setting.key] = _c.setting.field
 
 # arrays of tables ([[name]]): each entry checked against its own keys
 TABLES: dict[str, dict[str, Field]] = {
@@ -164,10 +150,13 @@ class _Reader:
                 if section not in SCHEMA:
                     self.fail(section, f"unknown section [{section}]", f"known: {', '.join(s for s in SCHEMA if s)}")
                 for key in body:
+                    if f"{section}.{key}" in MOVED:
+                        self.fail(f"{section}.{key}", f"moved to {MOVED[f'{section}.{key}']}",
+                                  "only that target reads it: write it there (docs/cell.md)")
                     if key not in SCHEMA[section]:
                         self.fail(f"{section}.{key}", "unknown key", f"known in [{section}]: {', '.join(SCHEMA[section])}")
             elif section not in SCHEMA[""]:
-                self.fail(section, "unknown key", "top-level keys are robot and name; the rest go in sections")
+                self.fail(section, "unknown key", "top-level keys are robot, base and name; the rest go in sections")
 
     def _check_targets(self, body) -> None:
         if not isinstance(body, dict):
@@ -217,6 +206,14 @@ class _Reader:
         if key not in body:
             return default
         return self.value(SCHEMA[section][key], body[key], f"{section}.{key}" if section else key)
+
+    def read(self, key: CellKey):
+        """The value of a declared key in SI: the file's, else the declared default."""
+        return key.to_si(self.get(key.section, key.key, key.default))
+
+    def record(self, record_type, **more):
+        """A record whose every declared field is filled from its cell key (compiler.settings.cell_key)."""
+        return record_type(**{name: self.read(key) for name, key in declared_keys(record_type).items()}, **more)
 
     def value(self, spec: Field, value, name: str):
         if spec.kind == "string":
@@ -277,14 +274,99 @@ def _rotation(reader: _Reader, section: str, quat_key: str, euler_key: str) -> n
     return np.eye(3)
 
 
+def _read_toml(path: Path) -> dict:
+    file = str(path)
+    try:
+        return tomllib.loads(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise CellError("cell file not found", file=file, hint="check the --cell path") from None
+    except (OSError, UnicodeDecodeError) as error:
+        raise CellError(f"cannot read the cell file: {error}", file=file) from None
+    except tomllib.TOMLDecodeError as error:
+        raise CellError(f"not valid TOML: {error}", file=file, hint="see docs/cell.md for the format") from None
+
+
+def _leaves(data: dict, file: str, into: dict) -> None:
+    """"section.key" (a [[table]] by its name, a target's key as targets.<name>.<key>) -> `file`, for every value."""
+    for section, body in data.items():
+        if section == "targets" and isinstance(body, dict):
+            for target, table in body.items():
+                for key in table if isinstance(table, dict) else ():
+                    into[f"targets.{target}.{key}"] = file
+        elif isinstance(body, dict):
+            for key in body:
+                into[f"{section}.{key}"] = file
+        else:
+            into[section] = file
+
+
+def _over(base: dict, own: dict) -> dict:
+    """`own` over `base`: a section (or a target's table) key by key, a value or a [[table]] list whole."""
+    out = dict(base)
+    for key, value in own.items():
+        out[key] = _over(out[key], value) if isinstance(value, dict) and isinstance(out.get(key), dict) else value
+    return out
+
+
+def _base_cell(data: dict, file: str, robot_name: str | None) -> tuple[dict, str] | None:
+    """The robot default cell a partial cell builds on: its `base`, or (a file naming no robot) the
+    `--robot` one; None for a whole cell (it names its robot and no base)."""
+    from compiler.robots import get_robot
+
+    base = data.get("base")
+    if base is None and ("robot" in data or robot_name is None):
+        return None
+    if base is not None and (not isinstance(base, str) or not base.strip()):
+        raise CellError(f"key 'base': expected a robot name, got {base!r}", file=file,
+                        hint='base = "irb1400" builds on that robot\'s default cell')
+    name = base if base is not None else robot_name
+    try:
+        get_robot(name)
+    except CellError as error:
+        raise CellError(f"key 'base': {error.message}", file=file, hint=error.hint) from None
+    path = default_cell_path(name)
+    if not path.is_file():
+        raise CellError(f"key 'base': no default cell for robot {name!r}", file=file,
+                        hint="give every key in the file and leave out base")
+    return _read_toml(path), str(path)
+
+
+def _origins(data: dict, sources: dict, target_schemas: dict | None) -> tuple[KeyOrigin, ...]:
+    """The keys whose value is not their declared default, each with the file it came from."""
+    def plain(value):
+        return tuple(plain(v) for v in value) if isinstance(value, (list, tuple)) else value
+
+    def is_default(value, default) -> bool:
+        return default is not None and isinstance(value, bool) == isinstance(default, bool) and \
+            plain(value) == plain(default)
+
+    out = []
+    for dotted, file in sources.items():
+        section, _, key = dotted.rpartition(".")
+        if section.startswith("targets."):
+            target = section.split(".", 1)[1]
+            value = data["targets"][target][key]
+            default = getattr((target_schemas or {}).get(target, {}).get(key), "default", None)
+        else:
+            value = data[section][key] if section else data[key]
+            default = KEYS[dotted].default if dotted in KEYS else None
+        if is_default(value, default):
+            continue
+        text = f"{len(value)} entries" if dotted in TABLES else json.dumps(value)
+        out.append(KeyOrigin(dotted, text, file))
+    return tuple(out)
+
+
 def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, overrides: dict | None = None,
               target_schemas: dict[str, dict[str, Field]] | None = None) -> Cell:
     """Read a cell file (or the robot's default cell) -> Cell, holding its robot with the cell's limits.
 
-    `overrides` maps "section.key" to values in the file's units (mm, deg), as the CLI flags give
-    them; they replace what the file says before validation. `target_schemas` (target name ->
-    key -> Field) declares the `[targets.<name>]` keys; the installed emitters give it
-    (`cad2robot.load_cell` passes it). Without it a cell with a [targets] table is refused.
+    A partial cell (one that names a `base` robot, or names no robot while `robot_name` is given)
+    gives only the keys it changes: the rest come from that robot's default cell. `overrides` maps
+    "section.key" to values in the file's units (mm, deg), as the CLI flags give them; they replace
+    what the file says before validation. `target_schemas` (target name -> key -> Field) declares
+    the `[targets.<name>]` keys; the installed emitters give it (`cad2robot.load_cell` passes it).
+    Without it a cell with a [targets] table is refused.
     """
     from compiler.robots import get_robot, robot_key
 
@@ -297,19 +379,30 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
             raise CellError(f"no default cell for robot {robot_name!r}", hint="pass --cell FILE")
     path = Path(path)
     file = str(path)
-    try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise CellError("cell file not found", file=file, hint="check the --cell path") from None
-    except (OSError, UnicodeDecodeError) as error:
-        raise CellError(f"cannot read the cell file: {error}", file=file) from None
-    except tomllib.TOMLDecodeError as error:
-        raise CellError(f"not valid TOML: {error}", file=file, hint="see docs/cell.md for the format") from None
+    data = own = _read_toml(path)
+    sources: dict[str, str] = {}
+    base = _base_cell(data, file, robot_name)
+    if base is not None:
+        base_data, base_file = base
+        if "robot" in data and robot_key(str(data["robot"])) != robot_key(str(base_data.get("robot"))):
+            raise CellError(f"key 'base': the default cell of {data.get('base', robot_name)!r} is for "
+                            f"{base_data.get('robot')!r}, the file says robot = {data['robot']!r}", file=file,
+                            hint="drop one of robot and base")
+        base_data.pop("name", None)  # the cell's name is its own (its stem when it gives none)
+        _leaves(base_data, base_file, sources)
+        data = _over(base_data, {k: v for k, v in data.items() if k != "base"})
+    _leaves({k: v for k, v in own.items() if k != "base"}, file, sources)
     for dotted, value in (overrides or {}).items():
         if value is None:
             continue
         section, _, key = dotted.rpartition(".")
-        (data.setdefault(section, {}) if section else data)[key] = value
+        body = data.setdefault(section, {}) if section else data
+        if isinstance(value, dict) and isinstance(body.get(key), dict):  # a target's table: key by key
+            body[key] = _over(body[key], value)
+        else:
+            body[key] = value
+        for leaf in (f"{dotted}.{k}" for k in value) if isinstance(value, dict) else (dotted,):
+            sources[leaf] = "override"
     reader = _Reader(data, file, target_schemas,
                      frozenset(k for k, v in (overrides or {}).items() if v is not None))
 
@@ -329,14 +422,11 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
         raise CellError(f"key 'robot': unknown robot {name!r} ({error})", file=file,
                         hint="`cad2robot robots` lists the models") from None
 
-    tcp = _pose(mm_to_m(reader.get("tool", "tcp_mm", np.zeros(3))), _rotation(reader, "tool", "tcp_quat", "tcp_euler_zyx_deg"))
-    tool = ToolData(
-        name=reader.get("tool", "name", "tWeldGun"),
-        tcp=tcp,
-        mass_kg=float(reader.get("tool", "mass_kg", 1.0)),
-        cog_m=mm_to_m(reader.get("tool", "cog_mm", np.zeros(3))),
-    )
-    wobj = _pose(mm_to_m(reader.get("wobj", "origin_mm", np.zeros(3))), _rotation(reader, "wobj", "quat", "euler_zyx_deg"))
+    k = KEYS
+    tcp = _pose(reader.read(k["tool.tcp_mm"]), _rotation(reader, "tool", "tcp_quat", "tcp_euler_zyx_deg"))
+    tool = ToolData(name=reader.read(k["tool.name"]), tcp=tcp, mass_kg=reader.read(k["tool.mass_kg"]),
+                    cog_m=reader.read(k["tool.cog_mm"]))
+    wobj = _pose(reader.read(k["wobj.origin_mm"]), _rotation(reader, "wobj", "quat", "euler_zyx_deg"))
 
     velocity = reader.get("joints", "velocity_deg_s")
     acceleration = reader.get("joints", "acceleration_deg_s2")
@@ -348,9 +438,9 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
         reader.fail("joints.limits_deg", "each pair must be [lower, upper] with lower < upper")
     try:
         robot = robot.with_limits(
-            joint=None if limits is None else deg_to_rad(limits),
-            velocity=None if velocity is None else deg_to_rad(velocity),
-            acceleration=None if acceleration is None else deg_to_rad(acceleration),
+            joint=k["joints.limits_deg"].to_si(limits),
+            velocity=k["joints.velocity_deg_s"].to_si(velocity),
+            acceleration=k["joints.acceleration_deg_s2"].to_si(acceleration),
         )
     except CellError as error:
         raise CellError(f"key 'joints': {error.message}", file=file, hint=error.hint) from None
@@ -358,84 +448,44 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
     home_deg = reader.get("home", "joints_deg")
     if home_deg is None:
         reader.fail("home.joints_deg", "missing", "give the home position as 6 joint angles in degrees")
-    home_q = deg_to_rad(home_deg)
+    home_q = k["home.joints_deg"].to_si(home_deg)
     if not robot.within_limits(home_q):
         reader.fail("home.joints_deg", f"{home_deg.tolist()} deg is outside the joint limits "
                     f"{np.round(robot.joint_limits / DEG, 1).tolist()} deg")
 
-    flavour = reader.get("arc", "flavour", "io")
-    if flavour not in ("io", "arcware"):
-        reader.fail("arc.flavour", f"{flavour!r} is not one of 'io', 'arcware'")
-    arc_defaults = ArcControl()
-    arc = ArcControl(**{f.name: reader.get("arc", f.name, getattr(arc_defaults, f.name)) for f in dataclasses.fields(ArcControl)})
-
-    s = PlanSettings()
     g = reader.get
-    settings = PlanSettings(
-        work_angle_rad=deg_to_rad(g("torch", "work_angle_deg", s.work_angle_rad / DEG)),
-        travel_angle_rad=deg_to_rad(g("torch", "travel_angle_deg", s.travel_angle_rad / DEG)),
-        turn_rad=deg_to_rad(g("torch", "turn_deg", s.turn_rad / DEG)),
-        turn_step_rad=deg_to_rad(g("torch", "turn_step_deg", s.turn_step_rad / DEG)),
-        turn_rate_rad_m=deg_to_rad(g("torch", "turn_rate_deg_per_mm", s.turn_rate_rad_m / DEG * MM)) / MM,
-        approach_m=mm_to_m(g("torch", "approach_mm", s.approach_m / MM)),
-        retract_m=mm_to_m(g("torch", "retract_mm", s.retract_m / MM)),
-        generated_speed_m_s=mm_to_m(g("torch", "approach_speed_mm_s", s.generated_speed_m_s / MM)),
-        thresholds=MappingProxyType({c.name: c.setting.to_si(g(c.setting.section, c.setting.key, c.setting.default))
-                                     for c in CONSTRAINTS if c.setting is not None}),
-        joint_move_speed_ratio=float(g("joints", "joint_move_speed_ratio", s.joint_move_speed_ratio)),
-        max_step_m=mm_to_m(g("sampling", "max_step_mm", s.max_step_m / MM)),
-        max_step_rad=deg_to_rad(g("sampling", "max_step_deg", s.max_step_rad / DEG)),
-        ramp_m=mm_to_m(g("sampling", "ramp_mm", s.ramp_m / MM)),
-        air_acceleration_m_s2=float(g("sampling", "air_acceleration_m_s2", s.air_acceleration_m_s2)),
-        time_step_s=g("sampling", "time_step_ms", s.time_step_s * 1e3) * 1e-3,
-        corner_rad=deg_to_rad(g("sampling", "corner_deg", s.corner_rad / DEG)),
-        face_tolerance_m=mm_to_m(g("sampling", "face_tolerance_mm", s.face_tolerance_m / MM)),
-        allow_restarts=bool(g("weld", "allow_restarts", s.allow_restarts)),
-        restart_overlap_m=mm_to_m(g("weld", "restart_overlap_mm", s.restart_overlap_m / MM)),
-    )
-    collision = CollisionSettings(
-        enabled=bool(g("collision", "enabled", True)),
-        nozzle_exempt_m=mm_to_m(float(g("collision", "nozzle_exempt_mm", 15.0))),
-        detour_height_m=mm_to_m(float(g("collision", "detour_height_mm", 50.0))),
-        clearance_plane_m=None if g("collision", "clearance_plane_mm") is None
-        else mm_to_m(float(g("collision", "clearance_plane_mm"))),
-    )
-    seam_defaults = SeamSettings()
-    seams = SeamSettings(
-        label=g("seams", "default_label"),
-        min_angle_rad=deg_to_rad(float(g("seams", "min_angle_deg", seam_defaults.min_angle_rad / DEG))),
-        max_angle_rad=deg_to_rad(float(g("seams", "max_angle_deg", seam_defaults.max_angle_rad / DEG))),
-        min_length_m=mm_to_m(float(g("seams", "min_length_mm", seam_defaults.min_length_m / MM))),
-        split_rad=deg_to_rad(float(g("seams", "corner_deg", seam_defaults.split_rad / DEG))),
-        setback_m=mm_to_m(float(g("seams", "corner_setback_mm", seam_defaults.setback_m / MM))),
-    )
-    if seams.min_angle_rad > seams.max_angle_rad:
-        reader.fail("seams.min_angle_deg", f"{seams.min_angle_rad / DEG:g} deg is above max_angle_deg "
-                    f"{seams.max_angle_rad / DEG:g} deg")
-    if seams.label is not None:
+    settings = reader.record(PlanSettings, thresholds=MappingProxyType({
+        c.name: c.setting.to_si(g(c.setting.section, c.setting.key, c.setting.default))
+        for c in CONSTRAINTS if c.setting is not None}))
+    seam_settings = SeamSettings(**{name: reader.read(key) for name, key in SEAM_KEYS.items()})
+    if seam_settings.min_angle_rad > seam_settings.max_angle_rad:
+        reader.fail("seams.min_angle_deg", f"{seam_settings.min_angle_rad / DEG:g} deg is above max_angle_deg "
+                    f"{seam_settings.max_angle_rad / DEG:g} deg")
+    if seam_settings.label is not None:
         try:
-            parse_label(seams.label)
+            parse_label(seam_settings.label)
         except InputError as error:
             reader.fail("seams.default_label", error.message, error.hint)
+    # a [[table]] may come from the base cell: its mesh files are found beside the file that gave it
+    folder = Path(sources.get("fixtures", file)).parent
     torch_bodies = tuple(_torch_body(reader, k, entry) for k, entry in enumerate(reader.entries("torch_body")))
-    fixtures = tuple(_fixture(reader, k, entry, wobj, path.parent) for k, entry in enumerate(reader.entries("fixtures")))
-    return Cell(
+    fixtures = tuple(_fixture(reader, k, entry, wobj, folder) for k, entry in enumerate(reader.entries("fixtures")))
+    return reader.record(
+        Cell,
         robot=robot,
         tool=tool,
         wobj=wobj,
         home_q=home_q,
-        arc=arc,
+        arc=reader.record(ArcControl),
         settings=settings,
-        user_frame=int(reader.get("wobj", "user_frame", 1)),
-        tool_number=int(reader.get("tool", "number", 1)),
-        wobj_name=reader.get("wobj", "name", "wobjPart"),
         name=reader.get("", "name", path.stem),
         file=file,
         torch_bodies=torch_bodies,
         fixtures=fixtures,
-        collision=collision,
-        seams=seams,
+        collision=reader.record(CollisionSettings),
+        seams=seam_settings,
         targets=reader.targets(),
+        origins=_origins(data, sources, target_schemas),
     )
 
 

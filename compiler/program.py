@@ -14,7 +14,7 @@ import numpy as np
 
 from compiler.robots import Robot
 from compiler.records import PlanReport
-from compiler.settings import PlanSettings
+from compiler.settings import PlanSettings, cell_key
 from importers.ir import Source, WeldLabel, WeldProgram
 from importers.seams import SeamSettings
 
@@ -31,15 +31,16 @@ class ToolData:
 
 @dataclass(frozen=True)
 class ArcControl:
-    """How the controller lights the arc (names come from the cell file)."""
+    """How the controller lights the arc: the cell's [arc] signal names (RAPID's flavour is [targets.rapid]'s)."""
 
-    flavour: str = "io"  # "io" (digital output + analog current/voltage) or "arcware" (ABB)
-    arc_on_output: str = "doArcOn"  # digital output that lights the arc
-    current_output: str = "aoCurrent"  # analog output, amperes
-    voltage_output: str = "aoVoltage"  # analog output, volts
-    wire_feed_output: str = "aoWireFeed"  # analog output, m/min
-    arc_ok_input: str | None = "diArcEst"  # digital input "arc established", waited on
-    schedule_base: int = 1  # first weld-schedule / condition-file number (ARLA, RAPID Arcware sched)
+    arc_on_output: str = cell_key("arc", "arc_on_output", "string", default="doArcOn")  # lights the arc
+    current_output: str = cell_key("arc", "current_output", "string", default="aoCurrent")  # analog, amperes
+    voltage_output: str = cell_key("arc", "voltage_output", "string", default="aoVoltage")  # analog, volts
+    wire_feed_output: str = cell_key("arc", "wire_feed_output", "string", default="aoWireFeed")  # analog, m/min
+    # digital input "arc established", waited on (None: nothing is waited on)
+    arc_ok_input: str | None = cell_key("arc", "arc_ok_input", "string", default="diArcEst")
+    # first weld-schedule / condition-file number (ARLA, RAPID Arcware sched)
+    schedule_base: int = cell_key("arc", "schedule_base", "int", 0, 9999, default=1)
 
 
 @dataclass(frozen=True, eq=False)
@@ -72,10 +73,23 @@ class Fixture:
 class CollisionSettings:
     """How the collision check treats the torch and planner-made moves (thresholds: the constraints')."""
 
-    enabled: bool = True
-    nozzle_exempt_m: float = 0.015  # the nozzle's last 15 mm may touch the workpiece where the arc is on
-    detour_height_m: float = 0.050  # detours cross this far above the workpiece's highest point
-    clearance_plane_m: float | None = None  # or at this height (work-object z), when given
+    enabled: bool = cell_key("collision", "enabled", "bool", default=True)
+    # the nozzle's last 15 mm may touch the workpiece where the arc is on
+    nozzle_exempt_m: float = cell_key("collision", "nozzle_exempt_mm", "number", 0.0, 100.0, default=15.0, unit="mm")
+    # detours cross this far above the workpiece's highest point
+    detour_height_m: float = cell_key("collision", "detour_height_mm", "number", 0.0, 2000.0, default=50.0, unit="mm")
+    # or at this height (work-object z), when given
+    clearance_plane_m: float | None = cell_key("collision", "clearance_plane_mm", "number", -10000.0, 10000.0,
+                                               unit="mm")
+
+
+@dataclass(frozen=True)
+class KeyOrigin:
+    """Where a cell key that differs from its default came from (`check --verbose` prints them)."""
+
+    key: str  # "section.key", or a [[table]] name
+    value: str  # as TOML writes it
+    file: str  # the cell file (or its base, the robot's default cell) that gave it, or "override"
 
 
 @dataclass(frozen=True, eq=False)
@@ -91,9 +105,7 @@ class Cell:
     home_q: np.ndarray  # (6,) rad, controller convention
     arc: ArcControl = field(default_factory=ArcControl)
     settings: PlanSettings = field(default_factory=PlanSettings)
-    user_frame: int = 1  # INFORM user-frame number of the work object
-    tool_number: int = 1  # INFORM tool number
-    wobj_name: str = "wobjPart"  # the work object's name in the program
+    wobj_name: str = cell_key("wobj", "name", "string", default="wobjPart")  # the work object's name in the program
     name: str = ""  # the cell's own name (the file's `name`, else its stem)
     file: str | None = None  # the cell file it was read from
     torch_bodies: tuple[TorchBody, ...] = ()  # the torch's collision model ([[torch_body]])
@@ -102,6 +114,7 @@ class Cell:
     seams: SeamSettings = field(default_factory=SeamSettings)  # [seams]: how --detect-seams finds seams
     # [targets.<name>] tables: settings of one target, declared and checked by that target's emitter
     targets: Mapping[str, Mapping[str, object]] = field(default_factory=lambda: MappingProxyType({}))
+    origins: tuple[KeyOrigin, ...] = ()  # every key that differs from its default, and the file it came from
 
     @property
     def robot_name(self) -> str:

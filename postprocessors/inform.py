@@ -147,6 +147,8 @@ class InformEmitter(Emitter):
                                     "the controller"),
         "zero_pulse": Field("numbers", -1e9, 1e9, size=6,
                             doc="pulse count of each axis at 0 deg of the robot data's joint convention"),
+        "user_frame": Field("int", 0, 64, default=1, doc="the user-frame number that holds the work object"),
+        "tool_number": Field("int", 0, 64, default=1, doc="the tool number that holds the torch"),
     }
 
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
@@ -287,7 +289,10 @@ class InformEmitter(Emitter):
     # ---------------------------------------------------------------- values
 
     def user_frame(self) -> int:
-        return int(self.cell.user_frame)
+        return int(self.setting("user_frame", self.settings_schema["user_frame"].default))
+
+    def tool_number(self) -> int:
+        return int(self.setting("tool_number", self.settings_schema["tool_number"].default))
 
     def rconf(self, target: Target) -> tuple[int, ...]:
         from compiler.confdata import yaskawa_rconf
@@ -337,7 +342,7 @@ class InformEmitter(Emitter):
         # [wobj] name and torch, so the operator can check them on the pendant
         lines = super().header_comments()
         return [f"work object {self.cell.wobj_name} (drawing origin) = user frame {self.user_frame()}; "
-                f"tool {self.cell.tool.name} = tool {int(self.cell.tool_number)}"
+                f"tool {self.cell.tool.name} = tool {self.tool_number()}"
                 if line.startswith("work object:") else line for line in lines]
 
     # ---------------------------------------------------------------- instructions
@@ -418,12 +423,12 @@ class InformEmitter(Emitter):
         for point, rconf in zip(self.points, self.rconfs):
             if point.joint:
                 if kind != "pulse":
-                    lines += [f"///TOOL {int(self.cell.tool_number)}", "///POSTYPE PULSE", "///PULSE"]
+                    lines += [f"///TOOL {self.tool_number()}", "///POSTYPE PULSE", "///PULSE"]
                     kind = "pulse"
                 lines.append(f"{point.name}=" + ",".join(str(v) for v in self.pulses(point.target)))
                 continue
             if kind != "user":
-                lines += [f"///USER {self.user_frame()}", f"///TOOL {int(self.cell.tool_number)}",
+                lines += [f"///USER {self.user_frame()}", f"///TOOL {self.tool_number()}",
                           "///POSTYPE USER", "///RECTAN"]
                 kind, last_rconf = "user", None
             if rconf != last_rconf:

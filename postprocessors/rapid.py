@@ -12,6 +12,7 @@ from enum import Enum
 import numpy as np
 
 from compiler.program import Motion, MotionKind, Target
+from compiler.settings import Field
 from cad2robot.core.units import m_to_mm
 
 from . import text
@@ -166,9 +167,15 @@ class RapidEmitter(Emitter):
     LOWERINGS = Emitter.LOWERINGS + (carry_the_arc, override_joint_speed)
     STEPS = {**Emitter.STEPS, ArcMove: "step_arc_move", SpeedOverride: "step_speed_override"}
 
+    # how the arc is carried: the cell's [targets.rapid] (S4C+: [targets.rapid-s4c]) arc_flavour
+    settings_schema = {
+        "arc_flavour": Field("string", choices=("io", "arcware"), default="io",
+                             doc="io: weld_on / weld_off on the cell's [arc] I/O signals; arcware: ABB Arcware"),
+    }
+
     @property
     def flavour(self) -> str:
-        return self.cell.arc.flavour
+        return self.setting("arc_flavour", self.settings_schema["arc_flavour"].default)
 
     @property
     def arcware(self) -> bool:
@@ -201,7 +208,7 @@ class RapidEmitter(Emitter):
         problems = super().problems()
         if self.flavour not in ("io", "arcware"):
             problems.append(EmitError(f"arc flavour {self.flavour!r} is not known to target {self.name}",
-                                      hint='set [arc] flavour = "io" or "arcware" in the cell file'))
+                                      hint=f'set [targets.{self.name}] arc_flavour = "io" or "arcware" in the cell file'))
         if self.arcware:
             problems += self.arcware_problems()
         if self.flavour == "io" and not self.simulate and self.burns_the_arc():
@@ -504,7 +511,7 @@ class RapidS4CEmitter(RapidEmitter):
         return [EmitError("Arcware on the S4C+ (RobotWare 3/4: ArcL\\On, ArcL, ArcL\\Off with its own seamdata and "
                           "welddata) is not written: its data layout is not known here, and the IRC5 instructions "
                           "(ArcLStart, ArcLEnd) do not load on an S4C+",
-                          hint='set [arc] flavour = "io" (weld_on / weld_off on the cell\'s I/O), or write for an '
+                          hint='set [targets.rapid-s4c] arc_flavour = "io" (weld_on / weld_off on the cell\'s I/O), or write for an '
                                'IRC5 with --target rapid')]
 
     name = "rapid-s4c"

@@ -5,6 +5,8 @@ The book's sequence: home, joint move, linear approach, linear weld, circular we
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from compiler.records import PlanReport
@@ -60,10 +62,17 @@ def wobj_pose() -> np.ndarray:
     return pose
 
 
-def make_cell(robot, arc: ArcControl | None = None) -> Cell:
-    return Cell(robot=robot,
+def make_cell(robot, arc: ArcControl | None = None, arc_flavour: str | None = None) -> Cell:
+    cell = Cell(robot=robot,
                 tool=ToolData(name="torch", tcp=tcp_pose(), mass_kg=1.5, cog_m=np.array([0.0, 0.0, 0.1])),
                 wobj=wobj_pose(), home_q=deg_to_rad(np.array(JOINTS_DEG["home"])), arc=arc or ArcControl())
+    return cell if arc_flavour is None else with_arc_flavour(cell, arc_flavour)
+
+
+def with_arc_flavour(cell: Cell, flavour: str) -> Cell:
+    """The cell with RAPID's arc flavour set in both RAPID targets' tables ([targets.rapid], [targets.rapid-s4c])."""
+    return dataclasses.replace(cell, targets={**cell.targets, "rapid": {"arc_flavour": flavour},
+                                              "rapid-s4c": {"arc_flavour": flavour}})
 
 
 def target(robot, cell: Cell, name: str) -> Target:
@@ -73,11 +82,11 @@ def target(robot, cell: Cell, name: str) -> Target:
 
 
 def make_program(robot_name: str = "irb1400", *, layers: dict[str, str] | None = None,
-                 arc: ArcControl | None = None, name: str = "book_weld",
+                 arc: ArcControl | None = None, arc_flavour: str | None = None, name: str = "book_weld",
                  source_file: str = "samples/book_weld.dxf") -> PlannedProgram:
     """The small program of every postprocessor test; `layers` renames the four layers (hostile names)."""
     robot = get_robot(robot_name)
-    cell = make_cell(robot, arc)
+    cell = make_cell(robot, arc, arc_flavour)
     layer = {"approach": APPROACH, "weld": WELD, "arc": ARC_WELD, "escape": ESCAPE, **(layers or {})}
     t = {key: target(robot, cell, key) for key in JOINTS_DEG}
     home = Target(pose=t["home"].pose, q=t["home"].q)  # a distinct object with equal values: one point

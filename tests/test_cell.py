@@ -38,7 +38,7 @@ def test_default_cell_is_converted_to_si():
     assert s.turn_rad == pytest.approx(math.pi)
     assert s.approach_m == pytest.approx(0.05)
     assert s.max_step_m == pytest.approx(0.001) and s.time_step_s == pytest.approx(0.004)
-    assert cell.arc.arc_on_output == "doArcOn" and cell.user_frame == 1 and cell.tool_number == 1
+    assert cell.arc.arc_on_output == "doArcOn" and cell.wobj_name == "wobjTable"
 
 
 def test_quaternion_and_euler_conventions():

@@ -197,7 +197,7 @@ def test_output_is_deterministic(programs, robot, target, monkeypatch):
 @pytest.mark.parametrize("flavour", ["io", "arcware"])
 @pytest.mark.parametrize("target", ["rapid", "rapid-s4c"])
 def test_rapid_passes_rapidchecker(programs, target, flavour):
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour=flavour)))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour=flavour))
     for simulate in (False, True):
         if target == "rapid-s4c" and flavour == "arcware" and not simulate:
             continue  # S4C+ Arcware is refused (tests/test_post_rapid.py)
@@ -302,7 +302,7 @@ def test_rapid_s4c_header_and_short_identifiers():
 
 
 def test_rapid_arcware_carries_the_arc_in_the_motion():
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware"))
     text = emit(planned, "rapid").decode("latin-1")
     body = [line.strip().split()[0] for line in text.split("PROC book_weld()")[1].splitlines()
             if line.strip() and not line.strip().startswith("!")]
@@ -326,7 +326,7 @@ def test_rapid_arcware_on_a_planned_arc_seam(monkeypatch):
 
     monkeypatch.chdir(ug.REPO)
     planned = ug.planned("tilted_arc_seam", "irb1400")
-    cell = dataclasses.replace(planned.cell, arc=ArcControl(flavour="arcware"))
+    cell = fx.with_arc_flavour(planned.cell, "arcware")
     data = emit(fx.with_wire_feed(dataclasses.replace(planned, cell=cell)), "rapid")
     assert rapid_errors(data) == []
     assert_matches_plan(planned, "rapid", data)
@@ -644,7 +644,7 @@ def test_a_simulation_lowers_the_arc_steps_to_notes(programs):
 
 
 def test_arcware_folds_the_arc_into_the_moves():
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware"))
     emitter = registry.get_target("rapid")(planned)
     assert step_names(emitter) == [
         "Provenance[1]", "Move[1]", "Provenance[2]", "Move[2]", "Provenance[3]", "ArcMove[3]:START",
@@ -658,7 +658,7 @@ def test_arcware_folds_the_arc_into_the_moves():
 
 
 def test_arcware_after_a_joint_move_starts_the_arc_where_that_move_ends():
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware"))
     motions = list(planned.motions)
     motions[2] = dataclasses.replace(motions[2], kind=MotionKind.JOINT, joint_speed_fraction=0.3)
     planned = dataclasses.replace(planned, motions=tuple(motions))
@@ -784,7 +784,7 @@ def test_broken_motions_are_all_reported_and_nothing_else_is_tried(programs):
 
 
 def test_arcware_refuses_a_program_that_starts_with_the_arc_on():
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware"))
     planned = dataclasses.replace(planned, motions=planned.motions[3:])
     with pytest.raises(EmitError, match=r"^motion 1 \(weld linear\).*: the program starts with the arc on") as caught:
         emit(planned, "rapid")

@@ -342,8 +342,8 @@ def test_half_the_pulse_data_is_refused_not_ignored():
 
 def test_the_job_names_the_cells_work_object_and_tool_with_their_numbers():
     planned = fx.make_program("hp6")
-    cell = dataclasses.replace(planned.cell, wobj_name="wobjJig", user_frame=3, tool_number=2)
-    data = job(dataclasses.replace(planned, cell=cell))
+    cell = dataclasses.replace(planned.cell, wobj_name="wobjJig")  # the numbers: [targets.inform]'s
+    data = job(dataclasses.replace(planned, cell=cell), user_frame=3, tool_number=2)
     parsed, _ = jbi_check.parse(data)
     said = " ".join(parsed.comments)
     assert "work object wobjJig (drawing origin) = user frame 3; tool torch = tool 2" in said

@@ -52,7 +52,7 @@ def test_rapidchecker_refuses_a_broken_handler():
 @pytest.mark.parametrize("simulate,flavour", [(True, "io"), (False, "arcware")])
 def test_no_arc_output_no_handler(simulate, flavour):
     """A simulation has no arc to reset; Arcware's own instructions carry and supervise the arc."""
-    data = emit(fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour=flavour))), "rapid", simulate)
+    data = emit(fx.with_wire_feed(fx.make_program("irb1400", arc_flavour=flavour)), "rapid", simulate)
     assert rapid_errors(data) == []
     text = data.decode("latin-1")
     assert "ERROR" not in procedure(text) and "weld_off" not in text and "SetDO" not in text
@@ -88,7 +88,7 @@ def overrides_at_each_move(text: str) -> list[tuple[str, float]]:
 
 @pytest.mark.parametrize("flavour", ["io", "arcware"])
 def test_joint_moves_run_at_the_planned_share_and_welds_at_their_own_speed(flavour):
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour=flavour)))  # joints at 50 %
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour=flavour))  # joints at 50 %
     data = emit(planned, "rapid")
     assert rapid_errors(data) == []
     moves, last = overrides_at_each_move(data.decode("latin-1"))
@@ -124,7 +124,7 @@ def test_at_the_full_share_no_override_is_written():
 def test_arcware_on_the_s4c_is_refused_with_the_advice():
     from postprocessors.errors import EmitError
 
-    planned = fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware")))
+    planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware"))
     with pytest.raises(EmitError) as caught:
         emit(planned, "rapid-s4c")
     error = caught.value
@@ -139,7 +139,7 @@ def test_arcware_on_the_s4c_is_refused_with_the_advice():
 def test_arcware_refuses_a_weld_without_wire_feed_and_takes_the_schedule_from_the_cell():
     from postprocessors.errors import EmitError
 
-    planned = fx.make_program("irb1400", arc=ArcControl(flavour="arcware", schedule_base=4))
+    planned = fx.make_program("irb1400", arc_flavour="arcware", arc=ArcControl(schedule_base=4))
     with pytest.raises(EmitError, match="needs a wire feed") as caught:
         emit(planned, "rapid")  # the first weld's label (WELD 0 150.0 21.3 10 0) has no wire feed
     assert caught.value.file == "samples/book_weld.dxf" and "DXF line 120" in str(caught.value)
@@ -149,5 +149,5 @@ def test_arcware_refuses_a_weld_without_wire_feed_and_takes_the_schedule_from_th
     seam = re.search(r"PERS seamdata \w+:=\[0.5,0.5,\[([^]]*)\]", text).group(1)
     assert seam.split(",")[0] == "4"  # ignition with the first weld's schedule
     with pytest.raises(EmitError, match="schedule_base 0"):
-        emit(fx.with_wire_feed(fx.make_program("irb1400", arc=ArcControl(flavour="arcware", schedule_base=0))),
+        emit(fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware", arc=ArcControl(schedule_base=0))),
              "rapid")

@@ -134,7 +134,8 @@ def test_a_setting_the_target_does_not_declare_is_refused(tmp_path, extra, key, 
 def test_the_refusals_say_what_is_known(tmp_path):
     with pytest.raises(CellError) as caught:
         cad2robot.load_cell("hp6", cell_file(tmp_path, "[targets.inform]\npl = [1]\n"))
-    assert caught.value.hint == "known in [targets.inform]: pl_mm, speed_unit, job, pulses_per_deg, zero_pulse"
+    assert caught.value.hint == ("known in [targets.inform]: pl_mm, speed_unit, job, pulses_per_deg, zero_pulse, "
+                                  "user_frame, tool_number")
     with pytest.raises(CellError) as caught:
         cad2robot.load_cell("hp6", cell_file(tmp_path, "[targets.kuka]\nx = 1\n"))
     assert caught.value.hint == "installed targets: arla, inform, rapid, rapid-s4c"
@@ -164,7 +165,9 @@ def test_target_tables_need_the_installed_targets_schemas(tmp_path):
     # the schemas cad2robot.load_cell passes are the emitters' own declarations
     schemas = registry.settings_schemas()
     assert set(schemas) == {"arla", "inform", "rapid", "rapid-s4c"}
-    assert list(schemas["inform"]) == ["pl_mm", "speed_unit", "job", "pulses_per_deg", "zero_pulse"] and schemas["rapid"] == {}
+    assert list(schemas["inform"]) == ["pl_mm", "speed_unit", "job", "pulses_per_deg", "zero_pulse", "user_frame",
+                                       "tool_number"]
+    assert list(schemas["rapid"]) == list(schemas["rapid-s4c"]) == ["arc_flavour"] and schemas["arla"] == {}
     assert load_cell(path, target_schemas=schemas).target_settings("inform")["pl_mm"][3] == 40.0
 
 
