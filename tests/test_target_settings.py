@@ -141,7 +141,10 @@ def test_the_refusals_say_what_is_known(tmp_path):
     assert caught.value.hint == "installed targets: arla, inform, rapid, rapid-s4c"
     with pytest.raises(CellError) as caught:
         cad2robot.load_cell("hp6", cell_file(tmp_path, "[targets.rapid-s4c]\npl_mm = [1]\n"))
-    assert caught.value.hint == "known in [targets.rapid-s4c]: (none: this target has no settings)"
+    assert caught.value.hint == "known in [targets.rapid-s4c]: arc_flavour"
+    with pytest.raises(CellError) as caught:
+        cad2robot.load_cell("hp6", cell_file(tmp_path, "[targets.arla]\npl_mm = [1]\n"))
+    assert caught.value.hint == "known in [targets.arla]: (none: this target has no settings)"
 
 
 def test_the_cli_refuses_a_bad_table_with_status_2(tmp_path, capsys):
