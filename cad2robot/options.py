@@ -14,6 +14,11 @@ CELL_FLAGS = {
     "--approach-mm": ("approach_mm", "torch.approach_mm", "generated approach/retract distance along the torch axis, mm"),
     "--time-step-ms": ("time_step_ms", "sampling.time_step_ms", "trajectory time step, ms"),
 }
+# switch -> (dest, "section.key", help): sets a true/false cell key to true
+CELL_SWITCHES = {
+    "--allow-restarts": ("allow_restarts", "weld.allow_restarts",
+                         "a weld no one configuration can make may be split, with a restart between parts"),
+}
 
 
 def add_drawing_arguments(parser: argparse.ArgumentParser) -> None:
@@ -65,6 +70,10 @@ def add_cell_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--cell", help="cell file (TOML, see docs/cell.md); default: the robot's shipped cell")
     for flag, (dest, _, help_text) in CELL_FLAGS.items():
         parser.add_argument(flag, dest=dest, type=float, default=None, help=help_text)
+    for flag, (dest, dotted, help_text) in CELL_SWITCHES.items():
+        section, _, key = dotted.partition(".")
+        parser.add_argument(flag, dest=dest, action="store_const", const=True, default=None,
+                            help=f"{help_text} (sets the cell's [{section}] {key} = true)")
 
 
 def cell_from_args(args: argparse.Namespace):
@@ -73,7 +82,7 @@ def cell_from_args(args: argparse.Namespace):
     from compiler.errors import CellError
 
     sections: dict[str, dict] = {}
-    for dest, dotted, _ in CELL_FLAGS.values():
+    for dest, dotted, _ in (*CELL_FLAGS.values(), *CELL_SWITCHES.values()):
         value = getattr(args, dest, None)
         if value is None:
             continue

@@ -352,9 +352,16 @@ def _origins(data: dict, sources: dict, target_schemas: dict | None) -> tuple[Ke
             default = KEYS[dotted].default if dotted in KEYS else None
         if is_default(value, default):
             continue
-        text = f"{len(value)} entries" if dotted in TABLES else json.dumps(value)
+        text = f"{len(value)} table(s)" if dotted in TABLES else json.dumps(value)
         out.append(KeyOrigin(dotted, text, file))
     return tuple(out)
+
+
+def origin_lines(cell: Cell) -> list[str]:
+    """What `check --verbose` prints: each key of the cell that differs from its default, and its file."""
+    lines = [f"cell {cell.name!r} ({cell.file}): {len(cell.origins)} key(s) differ from the defaults (docs/cell.md)"]
+    width = max((len(o.key) + len(o.value) for o in cell.origins), default=0) + 3
+    return lines + [f"  {f'{o.key} = {o.value}':<{width}}  from {o.file}" for o in cell.origins]
 
 
 def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, overrides: dict | None = None,

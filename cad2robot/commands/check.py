@@ -21,12 +21,18 @@ def add_arguments(parser) -> None:
     parser.add_argument("--report", metavar="JSON", help="write the plan report (report.json) here")
     parser.add_argument("--trajectory", metavar="CSV",
                         help="write the sampled joint trajectory (traj.csv) here; on a failing plan, what was planned")
+    parser.add_argument("--verbose", action="store_true",
+                        help="first print each cell key that differs from its default and the file it came from")
 
 
 def run(args) -> int:
     from cad2robot.api import load, plan
 
     cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
+    if args.verbose:
+        from compiler.cell import origin_lines
+
+        print("\n".join(origin_lines(cell)))
     program = load(args.file, cell=cell, **reader_options(args))
     print_warnings("check", program.warnings)
     progress = Progress()
