@@ -135,17 +135,17 @@ class InformEmitter(Emitter):
     # 8 leave no room for _SIM: the simulation's job ends in _S
     name_rules = text.NameRules(NAME_LENGTH, upper=True, simulate_suffix="_S", what="NX100 job name")
     settings_schema = {
-        "pl_mm": Field("numbers", 0.001, 10000.0, size=8, increasing=True,
+        "pl_mm": Field("numbers", 0.001, 10000.0, size=8, increasing=True, default=DEFAULT_PL_MM, unit="mm",
                        doc="distances of the position levels PL=1..8 in mm, as set on the controller"),
-        "speed_unit": Field("string", choices=tuple(SPEED_UNITS),
+        "speed_unit": Field("string", choices=tuple(SPEED_UNITS), default=DEFAULT_SPEED_UNIT,
                             doc="the controller's linear-speed unit for V= (a pendant setting); default mm/s"),
-        "job": Field("string", choices=("relative", "standard"),
+        "job": Field("string", choices=("relative", "standard"), default="relative",
                      doc="relative: XYZ positions in the user frame (needs the relative-job option); standard: "
                          "every position in encoder pulses"),
-        "pulses_per_deg": Field("numbers", -1e7, 1e7, size=6,
+        "pulses_per_deg": Field("numbers", -1e7, 1e7, size=6, unit="pulses/deg",
                                 doc="encoder pulses per degree of axes S, L, U, R, B, T (sign = direction), read off "
                                     "the controller"),
-        "zero_pulse": Field("numbers", -1e9, 1e9, size=6,
+        "zero_pulse": Field("numbers", -1e9, 1e9, size=6, unit="pulses",
                             doc="pulse count of each axis at 0 deg of the robot data's joint convention"),
         "user_frame": Field("int", 0, 64, default=1, doc="the user-frame number that holds the work object"),
         "tool_number": Field("int", 0, 64, default=1, doc="the tool number that holds the torch"),

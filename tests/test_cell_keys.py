@@ -15,8 +15,9 @@ import pytest
 
 import cad2robot
 from cad2robot.core.curves import Line, Polyline
-from compiler.cell import SCHEMA
+from compiler.cell import KEYS, SCHEMA
 from compiler.errors import PlanningError
+from postprocessors.errors import EmitError
 from importers.ir import Path, Segment, SegmentKind, Source, WeldLabel, WeldProgram, Workpiece
 from postprocessors import registry
 from support import REPO
@@ -24,26 +25,35 @@ from support import REPO
 DOC = REPO / "docs" / "cell.md"
 
 
-def documented_keys() -> set[str]:
-    """"section.key" of every key the tables (and the [arc] list) of docs/cell.md name."""
-    keys, section = set(), ""
+def documented_rows() -> dict[str, dict[str, str]]:
+    """"section.key" -> {column: text} of every key the tables of docs/cell.md name (a row naming
+    two keys gives both the same columns; a [targets.<name>] row is "targets.<target>.<key>")."""
+    rows, section, header = {}, None, None
     for line in DOC.read_text(encoding="utf-8").splitlines():
-        heading = re.match(r"## (?:`\[([\w.<>]+)\]`|Top level)", line)
         if line.startswith("## "):
-            section = heading.group(1) or "" if heading else None
-            continue
-        if section is None:
-            continue
-        if section == "arc":
-            keys |= {f"arc.{k}" for k in re.findall(r"`(\w+)`", line) if k not in ("io", "arcware", "ArcControl")}
+            heading = re.match(r"## (?:`\[([\w.<>]+)\]`|Top level)", line)
+            section = (heading.group(1) or "") if heading else None
+            header = None
             continue
         cells = [c.strip() for c in line.split("|")[1:-1]]
-        if len(cells) >= 2 and section == "targets.<name>" and cells[0].startswith("`"):
-            keys.add(f"targets.{cells[0].strip('`')}.{cells[1].strip('`')}")
-        elif cells and cells[0].startswith("`"):
-            for name in re.findall(r"`(\w+)`", cells[0]):
-                keys.add(f"{section}.{name}" if section else name)
-    return keys
+        if section is None or not cells:
+            continue
+        if cells[0] in ("key", "target"):
+            header = cells
+            continue
+        if header is None or set(cells[0]) <= {"-"}:
+            continue
+        row = dict(zip(header, cells))
+        if section == "targets.<name>":
+            rows[f"targets.{row['target'].strip('`')}.{row['key'].strip('`')}"] = row
+        else:
+            for name in re.findall(r"`(\w+)`", row["key"]):
+                rows[f"{section}.{name}" if section else name] = row
+    return rows
+
+
+def documented_keys() -> set[str]:
+    return set(documented_rows())
 
 
 def schema_keys() -> set[str]:
@@ -55,6 +65,65 @@ def schema_keys() -> set[str]:
 
 def test_the_documented_keys_are_exactly_the_loaders():
     assert documented_keys() == schema_keys()
+
+
+def declarations() -> dict:
+    """"section.key" -> (unit, default, Field) of every key, from the declarations themselves."""
+    out = {dotted: (key.unit, key.default, key.field) for dotted, key in KEYS.items()}
+    for target, schema in registry.settings_schemas().items():
+        out |= {f"targets.{target}.{key}": (field.unit, field.default, field) for key, field in schema.items()}
+    return out
+
+
+def as_documented(value) -> str:
+    """A default as docs/cell.md writes it: numbers plain, words and lists in backticks, none blank."""
+    if value is None:
+        return ""
+    if isinstance(value, bool):
+        return f"`{str(value).lower()}`"
+    if isinstance(value, str):
+        return f"`{value}`"
+    if isinstance(value, (tuple, list)):
+        return "`[" + ", ".join(f"{v:g}" for v in value) + "]`"
+    return f"{value:g}"
+
+
+def range_documented(field) -> str:
+    if field.choices:
+        return ", ".join(f'`"{choice}"`' for choice in field.choices)
+    return "" if field.lo is None else f"{field.lo:g} .. {field.hi:g}"
+
+
+@pytest.mark.parametrize("dotted", sorted(declarations()))
+def test_the_docs_give_each_keys_declared_unit_default_and_range(dotted):
+    unit, default, field = declarations()[dotted]
+    row = documented_rows()[dotted]
+    assert (row["unit"], row["default"], row["range"]) == (unit, as_documented(default), range_documented(field))
+
+
+def test_every_field_of_the_cell_records_is_filled_from_a_declared_key():
+    import dataclasses
+
+    from compiler.program import ArcControl, CollisionSettings
+    from compiler.settings import PlanSettings, declared_keys
+
+    for record, besides in ((PlanSettings, {"thresholds"}), (ArcControl, set()), (CollisionSettings, set())):
+        keys = declared_keys(record)
+        assert {f.name for f in dataclasses.fields(record)} - besides == set(keys), record
+        made = record()  # the record's own defaults are its keys' defaults, in SI
+        for name, key in keys.items():
+            assert getattr(made, name) == key.to_si(key.default), (record, name)
+
+
+def test_the_seam_settings_defaults_are_the_declared_ones():
+    from compiler.cell import SEAM_KEYS
+    from importers.seams import SeamSettings
+
+    made = SeamSettings()
+    for name, key in SEAM_KEYS.items():
+        assert getattr(made, name) == pytest.approx(key.to_si(key.default)) if key.default is not None \
+            else getattr(made, name) is None, name
+    assert cad2robot.load_cell("irb1400").seams == made  # the shipped cells give no [seams]
 
 
 LABEL = WeldLabel(0, 150.0, 21.3, None, 0.010, 0.0, "WELD 0 150 21.3 10 0")
@@ -109,7 +178,10 @@ def outcome(robot: str, sample: str, target: str | None, sections: dict, path=No
         planned = cad2robot.plan(program(sample), cell)
     except PlanningError as error:
         return ("failed", tuple(sorted({f.check for f in error.failures})))
-    files = cad2robot.emit(planned, target, force_target=True)
+    try:
+        files = cad2robot.emit(planned, target, force_target=True)
+    except EmitError as error:
+        return ("refused", error.message)
     return (b"".join(files.values()), planned.report.to_dict(), planned.trajectory.q.tobytes(), cell)
 
 
@@ -139,6 +211,7 @@ PULSES = {"targets": {"inform": {"pulses_per_deg": [1000, 1000, 1000, 800, 800, 
 # "plans": a plan refused by default is made; "robot": the cell's robot limits
 EFFECTS = {
     "robot": ("irb140", "book_linear_weld", None, None, "robot"),
+    "base": ("irb140", "book_linear_weld", None, "irb140", "robot"),
     "name": ("irb1400", "book_linear_weld", None, "my cell", "plan"),
     "tool.name": ("irb1400", "book_linear_weld", None, "tMig", "program"),
     "tool.tcp_mm": ("irb1400", "book_linear_weld", None, [37.5, 0.0, 250.0], "plan"),
@@ -146,12 +219,10 @@ EFFECTS = {
     "tool.tcp_euler_zyx_deg": ("irb1400", "book_linear_weld", None, [0.0, 25.0, 0.0], "plan"),
     "tool.mass_kg": ("irb1400", "book_linear_weld", None, 3.5, "program"),
     "tool.cog_mm": ("irb1400", "book_linear_weld", None, [0.0, 0.0, 90.0], "program"),
-    "tool.number": ("hp6", "book_linear_weld", None, 2, "program"),
     "wobj.name": ("irb1400", "book_linear_weld", None, "wobjJig", "program"),
     "wobj.origin_mm": ("irb1400", "book_linear_weld", None, [760.0, -350.0, 200.0], "plan"),
     "wobj.quat": ("irb1400", "book_linear_weld", None, [0.9990482, 0.0, 0.0, 0.0436194], "plan"),
     "wobj.euler_zyx_deg": ("irb1400", "book_linear_weld", None, [5.0, 0.0, 0.0], "plan"),
-    "wobj.user_frame": ("hp6", "book_linear_weld", None, 3, "program"),
     "home.joints_deg": ("irb1400", "book_linear_weld", None, [10.0, 0.0, 0.0, 0.0, 30.0, 0.0], "plan"),
     "torch.work_angle_deg": ("irb1400", "book_linear_weld", None, 10.0, "plan"),
     "torch.travel_angle_deg": ("irb1400", "book_linear_weld", None, 0.0, "plan"),
@@ -179,7 +250,6 @@ EFFECTS = {
     "sampling.air_acceleration_m_s2": ("irb1400", "book_linear_weld", None, 0.5, "plan"),
     "sampling.corner_deg": ("irb1400", "kink", None, 0.1, "plan"),
     "sampling.face_tolerance_mm": ("irb1400", "fillet", None, 2.0, "plan", {"collision": {"enabled": False}}),
-    "arc.flavour": ("irb140", "wired", None, "arcware", "program"),  # IRC5: S4C+ Arcware is refused
     "arc.arc_on_output": ("irb1400", "book_linear_weld", None, "doWeld", "program"),
     "arc.current_output": ("irb1400", "book_linear_weld", None, "aoAmps", "program"),
     "arc.voltage_output": ("irb1400", "book_linear_weld", None, "aoVolts", "program"),
@@ -192,6 +262,10 @@ EFFECTS = {
     "targets.inform.pulses_per_deg": ("hp6", "book_linear_weld", None, [900, 900, 900, 900, 900, 900], "program",
                                       PULSES),
     "targets.inform.zero_pulse": ("hp6", "book_linear_weld", None, [5, 5, 5, 5, 5, 5], "program", PULSES),
+    "targets.inform.user_frame": ("hp6", "book_linear_weld", None, 3, "program"),
+    "targets.inform.tool_number": ("hp6", "book_linear_weld", None, 2, "program"),
+    "targets.rapid.arc_flavour": ("irb140", "wired", None, "arcware", "program"),
+    "targets.rapid-s4c.arc_flavour": ("irb1400", "wired", None, "arcware", "refused"),  # no S4C+ Arcware here
     "weld.allow_restarts": ("irb1400", "pipe_circle", None, True, "plans"),
     "weld.restart_overlap_mm": ("irb1400", "pipe_circle", None, 20.0, "plan", {"weld": {"allow_restarts": True}}),
     "collision.enabled": ("irb1400", "book_linear_weld", None, False, "plan"),
@@ -233,6 +307,11 @@ def test_the_key_takes_effect(key, tmp_path):
     if key == "robot":
         cell = cad2robot.load_cell(path=REPO / "compiler" / "data" / "cells" / "irb140.toml")
         assert cell.robot.name == "irb140"
+        return
+    if key == "base":  # a cell of one line: that robot's default cell
+        (tmp_path / "on.toml").write_text(f'base = "{value}"\n', encoding="utf-8")
+        cell = cad2robot.load_cell(path=tmp_path / "on.toml")
+        assert cell.robot.name == value and np.array_equal(cell.wobj, cad2robot.load_cell(value).wobj)
         return
     section, _, name = key.rpartition(".")
     sections = {k: dict(v) for k, v in extra.items()}
@@ -279,6 +358,8 @@ def test_the_key_takes_effect(key, tmp_path):
         assert new[0] != base[0]
     elif effect == "plans":
         assert base[0] == "failed" and new[0] != "failed", new
+    elif effect == "refused":
+        assert base[0] not in ("failed", "refused") and new[0] == "refused", new
     else:
         assert new[0] != "failed", new
         assert (new[1], new[2]) != (base[1], base[2])
