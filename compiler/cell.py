@@ -152,7 +152,7 @@ class _Reader:
                 for key in body:
                     if f"{section}.{key}" in MOVED:
                         self.fail(f"{section}.{key}", f"moved to {MOVED[f'{section}.{key}']}",
-                                  "only that target reads it: write it there (docs/cell.md)")
+                                  "only that target reads it: write it there, see docs/cell.md")
                     if key not in SCHEMA[section]:
                         self.fail(f"{section}.{key}", "unknown key", f"known in [{section}]: {', '.join(SCHEMA[section])}")
             elif section not in SCHEMA[""]:
