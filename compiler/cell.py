@@ -8,7 +8,6 @@ from __future__ import annotations
 import json
 import math
 import tomllib
-from dataclasses import dataclass
 from types import MappingProxyType
 from importlib import resources
 from pathlib import Path
@@ -19,7 +18,7 @@ from compiler.errors import CellError
 from compiler.constraints import CONSTRAINTS
 from compiler.program import ArcControl, Cell, CollisionSettings, Fixture, KeyOrigin, ToolData, TorchBody
 from compiler.settings import CellKey, Field, PlanSettings, declared_keys
-from cad2robot.core.units import DEG, MM, deg_to_rad, mm_to_m
+from cad2robot.core.units import DEG, deg_to_rad, mm_to_m
 from importers.errors import InputError
 from importers.labels import parse_label
 from importers.seams import (DEFAULT_MAX_ANGLE_DEG, DEFAULT_MIN_ANGLE_DEG, DEFAULT_MIN_LENGTH_MM, DEFAULT_SETBACK_MM,
