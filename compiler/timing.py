@@ -273,20 +273,106 @@ def toppra_move(waypoints, velocity_limits, acceleration_limits, *, gridpoints: 
     path = JointLine(ss, way) if len(way) == 2 else toppra.SplineInterpolator(ss, way)
     vlim = np.asarray(velocity_limits, dtype=float)
     alim = np.asarray(acceleration_limits, dtype=float)
-    constraints = _constraints(tuple(vlim), tuple(alim))
-    if len(way) > 2:
-        # a curved joint path: TOPP-RA holds the limits on its grid, and q'' s_dot^2 varies between
-        # grid points; keep a reserve so that the sampled trajectory stays inside the real limits
-        vlim, alim = 0.95 * vlim, 0.8 * alim
-        constraints = _constraints(tuple(vlim), tuple(alim))
-    grid = max(gridpoints, 2 * len(way) + 1)
-    instance = toppra.algorithm.TOPPRA(
-        constraints, path, parametrizer="ParametrizeConstAccel", gridpoints=np.linspace(0.0, ss[-1], grid)
-    )
-    trajectory = instance.compute_trajectory(0.0, 0.0)
-    if trajectory is None or not math.isfinite(float(trajectory.duration)):
+    if len(way) == 2:
+        # a straight joint path: q'' = 0, so |q_ddot| = |q'| |u| is what TOPP-RA bounds on each grid
+        # interval and |q_dot| = |q'| s_dot peaks at a grid point (s_dot^2 is linear in s between them)
+        trajectory = _toppra(path, ss[-1], vlim, alim, gridpoints)
+    else:
+        trajectory = _curved_toppra(path, ss[-1], vlim, alim, gridpoints)
+    if trajectory is None:
         trajectory = ConstantAccelerationMove(path, float(ss[-1]), vlim, alim)
     return JointMove(trajectory, way[0], float(trajectory.duration), quintic)
+
+
+CURVED_RESERVE = (0.95, 0.8)  # the first try on a curved path: shares of the velocity and acceleration limits
+RETIMINGS = 4  # tries with tighter limits before the constant-acceleration fallback
+VELOCITY_SPLITS = 16  # parts of each piece for the velocity bound (1 / 16 of a piece's change of |q'| s_dot)
+PEAK_SLACK = 1e-9  # relative: what the bound may exceed a limit by (rounding of the solver's last digits)
+
+
+def _toppra(path, length: float, vlim, alim, gridpoints: int):
+    """TOPP-RA with the constant-acceleration parametrizer on `gridpoints` + waypoints grid, or None."""
+    grid = max(gridpoints, 2 * len(path.ss_waypoints) + 1)
+    instance = toppra.algorithm.TOPPRA(_constraints(tuple(vlim), tuple(alim)), path,
+                                       parametrizer="ParametrizeConstAccel",
+                                       gridpoints=np.linspace(0.0, length, grid))
+    trajectory = instance.compute_trajectory(0.0, 0.0)
+    if trajectory is None or not math.isfinite(float(trajectory.duration)):
+        return None
+    return trajectory
+
+
+def _curved_toppra(path, length: float, vlim, alim, gridpoints: int):
+    """TOPP-RA on a curved joint path, re-timed with tighter limits until its proven peaks
+    (`constant_accel_peaks`) are inside the real ones; None when RETIMINGS tries do not get there.
+
+    TOPP-RA holds the limits at its grid points only: between them s_dot^2 moves linearly and q''(s)
+    with it, so |q''| s_dot^2 can exceed the limit there (1.29x on random 5-waypoint paths with the
+    shipped reserve alone, issue 30). The reserve is only the first try; the bound decides."""
+    share_v, share_a = CURVED_RESERVE
+    for _ in range(RETIMINGS):
+        trajectory = _toppra(path, length, share_v * vlim, share_a * alim, gridpoints)
+        if trajectory is None or not all(hasattr(trajectory, name) for name in _CONST_ACCEL_FIELDS):
+            return None
+        ratio_v, ratio_a = constant_accel_peaks(trajectory, vlim, alim)
+        if ratio_v <= 1.0 + PEAK_SLACK and ratio_a <= 1.0 + PEAK_SLACK:
+            return trajectory
+        # the peaks scale about linearly with the shares; 2 % under, so that one more try is enough
+        share_v *= min(1.0, 0.98 / ratio_v)
+        share_a *= min(1.0, 0.98 / ratio_a)
+    return None
+
+
+def _quadratic_peaks(f0, fm, f1):
+    """max |f| over [0, 1] of the quadratics through (0, f0), (1/2, fm), (1, f1), elementwise."""
+    b = -3.0 * f0 + 4.0 * fm - f1
+    c = 2.0 * f0 - 4.0 * fm + 2.0 * f1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        x = np.where(np.abs(c) > 0.0, -b / (2.0 * c), 0.0)
+    x = np.clip(np.nan_to_num(x), 0.0, 1.0)
+    return np.maximum(np.maximum(np.abs(f0), np.abs(f1)), np.abs(f0 + b * x + c * x * x))
+
+
+def _pieces(path, cuts) -> tuple[np.ndarray, np.ndarray]:
+    """The stretches [lo, hi] of s between the path's waypoints and `cuts`, on each of which the
+    cubic path is one polynomial (q' quadratic, q'' linear)."""
+    s = np.unique(np.concatenate([np.asarray(cuts, dtype=float), np.asarray(path.ss_waypoints, dtype=float)]))
+    return s[:-1], s[1:]
+
+
+def first_derivative_peaks(path) -> np.ndarray:
+    """max |q'(s)| per axis over the whole cubic path, exactly (a quadratic on each piece)."""
+    lo, hi = _pieces(path, [])
+    return _quadratic_peaks(path(lo, 1), path(0.5 * (lo + hi), 1), path(hi, 1)).max(axis=0)
+
+
+def constant_accel_peaks(trajectory, vlim, alim) -> tuple[float, float]:
+    """Upper bounds of max |q_dot| / v and max |q_ddot| / a over a ParametrizeConstAccel trajectory
+    on a cubic path, from its grid (s_i, s_dot_i, u_i) alone, with no sampling in time.
+
+    On a piece [lo, hi] inside grid interval i and one polynomial of the path, x = s_dot^2 =
+    s_dot_i^2 + 2 u_i (s - s_i) is linear in s, so q_ddot = q''(s) x(s) + q'(s) u_i is a quadratic
+    in s: its peak is exact from three values. |q_dot| = |q'| sqrt(x) is bounded by max |q'| on the
+    piece (a quadratic again) times sqrt(max x at the ends), on each of VELOCITY_SPLITS parts."""
+    ss, vs, us, path = trajectory._ss, trajectory._velocities, trajectory._us, trajectory._path
+    lo, hi = _pieces(path, ss)
+    k = np.clip(np.searchsorted(ss, 0.5 * (lo + hi), side="right") - 1, 0, len(us) - 1)
+    u = us[k][:, None]
+
+    def x(s):
+        return np.maximum(vs[k] ** 2 + 2.0 * us[k] * (s - ss[k]), 0.0)[:, None]
+
+    mid = 0.5 * (lo + hi)
+    qdd = [path(s, 2) * x(s) + path(s, 1) * u for s in (lo, mid, hi)]
+    ratio_a = _quadratic_peaks(*qdd) / alim
+    # the product bound on VELOCITY_SPLITS parts of each piece: it closes in on the peak as 1 / splits
+    ratio_v = np.zeros(len(vlim))
+    edges = np.linspace(0.0, 1.0, VELOCITY_SPLITS + 1)
+    for a, b in zip(edges[:-1], edges[1:]):
+        s0, s1 = lo + a * (hi - lo), lo + b * (hi - lo)
+        d1 = _quadratic_peaks(path(s0, 1), path(0.5 * (s0 + s1), 1), path(s1, 1))
+        ratio_v = np.maximum(ratio_v, (d1 * np.sqrt(np.maximum(x(s0), x(s1))) / vlim).max(axis=0))
+    return float(ratio_v.max()), float(ratio_a.max())
 
 
 class ConstantAccelerationMove:
@@ -300,9 +386,9 @@ class ConstantAccelerationMove:
 
     def __init__(self, path, length: float, velocity_limits, acceleration_limits):
         self.path, self.length = path, length
-        s = np.unique(np.concatenate([np.linspace(0.0, length, 257), np.asarray(path.ss_waypoints, dtype=float)]))
-        c1 = np.max(np.abs(path(s, 1)), axis=0) + 1e-12
-        c2 = np.max(np.abs(path(s, 2)), axis=0)
+        # exact on a cubic path: q' is quadratic and q'' linear between waypoints
+        c1 = first_derivative_peaks(path) + 1e-12
+        c2 = np.max(np.abs(path(np.asarray(path.ss_waypoints, dtype=float), 2)), axis=0)
         v, a = np.asarray(velocity_limits, dtype=float), np.asarray(acceleration_limits, dtype=float)
         speed = float(np.min(np.minimum(v / c1, np.sqrt(a / (2.0 * np.maximum(c2, 1e-300))))))
         accel = float(np.min((a - c2 * speed**2) / c1))
