@@ -108,3 +108,23 @@ def test_every_sample_sampled_ten_times_as_densely_stays_within_the_limits(robot
                                                      cell.robot.acceleration_limits)
     assert velocity <= ALLOWED, f"joint velocity {velocity:.4f} x its limit"
     assert acceleration <= ALLOWED, f"joint acceleration {acceleration:.4f} x its limit"
+
+
+@pytest.mark.parametrize("sample", ("book_linear_weld", "box_frame_fillets", "tjoint_plates"))
+def test_the_trajectorys_own_accelerations_are_those_of_its_positions(sample):
+    """traj.qdd (what the acceleration check reads) against second differences of traj.q at 0.4 ms: at
+    every sample the reported value is within 1 % of the limit of the finite difference at it or at a
+    neighbour (a difference spans a jump of the constant-acceleration phases there)."""
+    from cad2robot.api import load
+    from compiler.planner import plan
+
+    cell = load_cell(robot_name="irb1400")
+    cell = dataclasses.replace(cell, settings=dataclasses.replace(cell.settings, time_step_s=PLAN_STEP_S))
+    options = ug.MESH_SAMPLES.get(ug.sample_file(sample).rsplit("/", 1)[-1], {})
+    traj = plan(load(str(ug.REPO / ug.sample_file(sample)), cell=cell, **options), cell).trajectory
+    n = len(traj.t) - 1  # the last step may be shorter
+    fd = (traj.q[2:n] - 2.0 * traj.q[1:n - 1] + traj.q[:n - 2]) / PLAN_STEP_S**2  # at samples 1 .. n-2
+    share = 1.0 / cell.robot.acceleration_limits
+    off = np.abs(traj.qdd[2:n - 2, None, :] - np.stack([fd[:-2], fd[1:-1], fd[2:]], axis=1)) * share
+    worst = off.min(axis=1).max()
+    assert worst < 0.01, f"qdd differs from the positions' by {worst:.3f} of the limit"
