@@ -16,6 +16,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path, PurePath
+from types import MappingProxyType
 
 import numpy as np
 
@@ -137,14 +138,33 @@ class Entry:
     report: bytes
 
 
-def compile_key(*, drawing_name: str, drawing: bytes, workpieces, cell, target: str, emitter,
-                simulate: bool, force_target: bool, reader_options: Mapping, program_options: Mapping = None) -> str:
+def named_files(record) -> tuple[str, ...]:
+    """Every file an options record names in its file fields (`metadata={"files": True}`), in order."""
+    return tuple(file for item in dataclasses.fields(record) if item.metadata.get("files")
+                 for file in getattr(record, item.name))
+
+
+def record_content(record, contents: Mapping[str, bytes]) -> dict:
+    """What the key holds of an options record: each of its fields by name, a walk over them all, so
+    that no option can be left out. A file field holds each file's name and the SHA-256 of its bytes
+    (`contents`: path -> bytes), not its path: the same part in another folder is the same compile."""
+    held = {"record": f"{type(record).__module__}.{type(record).__qualname__}"}
+    for item in dataclasses.fields(record):
+        value = getattr(record, item.name)
+        if item.metadata.get("files"):
+            value = [(PurePath(file).name, hashlib.sha256(contents[file]).hexdigest()) for file in value]
+        held[item.name] = value
+    return held
+
+
+def compile_key(drawing_name: str, drawing: bytes, cell, reading, emitting, emitter,
+                contents: Mapping[str, bytes] = MappingProxyType({})) -> str:
     """The key of one compile: every input that can change a byte of the programs or the report.
 
-    `drawing_name` is the file's name (the program is named after it); `workpieces` is
-    [(name, bytes)]; `cell` the loaded Cell (robot data, tool, limits, fixtures' geometry and the
-    [targets.*] tables included); `target` the resolved target name, `emitter` its class;
-    `program_options` what else names or shapes the program (`name`, `main`).
+    `drawing_name` is the file's name (the program is named after it); `cell` the loaded Cell (robot
+    data, tool, limits, fixtures' geometry and the [targets.*] tables included); `reading` the
+    `ReaderOptions` and `emitting` the `EmitOptions` records, with the target resolved to its name;
+    `emitter` the target's class; `contents` the bytes of each file `reading` names (workpieces).
     """
     h = hashlib.sha256()
     _feed(h, {
@@ -152,14 +172,10 @@ def compile_key(*, drawing_name: str, drawing: bytes, workpieces, cell, target: 
         "compiler": compiler_version(),
         "drawing_name": PurePath(drawing_name).name,
         "drawing": hashlib.sha256(drawing).hexdigest(),
-        "workpieces": [(PurePath(name).name, hashlib.sha256(data).hexdigest()) for name, data in workpieces],
         "cell": fingerprint(cell),
-        "target": target,
+        "reading": record_content(reading, contents),
+        "emitting": record_content(emitting, contents),
         "emitter": emitter_identity(emitter),
-        "simulate": bool(simulate),
-        "force_target": bool(force_target),
-        "reader_options": {k: v for k, v in reader_options.items() if k != "workpiece"},
-        "program_options": dict(program_options or {}),
         "environment": {name: os.environ.get(name) for name in OUTPUT_ENVIRONMENT},
     })
     return h.hexdigest()

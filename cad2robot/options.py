@@ -30,8 +30,11 @@ def add_reader_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--workpiece", metavar="MESH", action="append", default=[],
                         help="a mesh of the part or fixtures (any format trimesh reads), in the drawing's units and "
                              "placement; its faces are checked for collision. May be given more than once")
-    parser.add_argument("--units", choices=("mm", "cm", "m", "inch", "foot"), default=None,
-                        help="unit of a mesh file that carries none (OBJ, PLY, STL, OFF; default mm)")
+    from importers.options import MM_PER_UNIT
+
+    parser.add_argument("--units", choices=tuple(MM_PER_UNIT), default=None,
+                        help="the drawing's length unit: a DXF's instead of its $INSUNITS (a warning when they "
+                             "differ); a mesh's when it carries none (OBJ, PLY, STL, OFF; default mm)")
     parser.add_argument("--detect-seams", action="store_true",
                         help="find the fillet seams where the mesh's parts touch (docs/seams.md)")
     parser.add_argument("--label", default=None, metavar="LABEL",
@@ -47,16 +50,16 @@ def add_reader_arguments(parser: argparse.ArgumentParser) -> None:
                         help="treat every warning (unitless drawing, R12 label, skipped block, ...) as an error (exit 2)")
 
 
-def reader_options(args: argparse.Namespace) -> dict:
-    """The reader options of `add_drawing_arguments`, as `cad2robot.load` takes them."""
+def reader_options(args: argparse.Namespace, cell=None):
+    """The `ReaderOptions` record of the `add_reader_arguments` flags, built once for every drawing the
+    command reads (`cell`: its `[seams]` settings for --detect-seams)."""
+    from cad2robot.api import reader_options_of
     from importers.limits import LIMIT_OPTIONS
 
-    options = {"chord_tol_mm": args.chord_tol_mm, "join_tol_mm": args.join_tol_mm, "workpiece": tuple(args.workpiece),
-               "units": args.units, "detect_seams": args.detect_seams, "label": args.label}
-    options.update({name: getattr(args, name) for name in LIMIT_OPTIONS if getattr(args, name, None) is not None})
-    if getattr(args, "strict", False):
-        options["strict"] = True
-    return options
+    return reader_options_of(getattr(args, "file", None), cell=cell, chord_tol_mm=args.chord_tol_mm,
+                             join_tol_mm=args.join_tol_mm, workpiece=tuple(args.workpiece), units=args.units,
+                             detect_seams=args.detect_seams, label=args.label, strict=bool(args.strict),
+                             **{name: getattr(args, name) for name in LIMIT_OPTIONS})
 
 
 def add_cell_arguments(parser: argparse.ArgumentParser) -> None:

@@ -18,32 +18,44 @@ from .drawing import Drawing, DrawingCurve
 from .errors import InputError
 from cad2robot.core.curves import Line, Polyline
 from .ir import Source
-from .labels import is_weld_layer
+from .labels import is_weld_layer, parse_label
+from .options import DEFAULT_READER_OPTIONS, MM_PER_UNIT, ReaderOptions, unit_name
 from .seams import SeamSettings
+from cad2robot.core.errors import WarningCode, WarningRecord
 
-# trimesh's unit names -> millimetres per unit
-_MM_PER_UNIT = {
-    "m": 1000.0, "meter": 1000.0, "meters": 1000.0, "metre": 1000.0, "metres": 1000.0,
-    "cm": 10.0, "centimeter": 10.0, "centimeters": 10.0,
-    "mm": 1.0, "millimeter": 1.0, "millimeters": 1.0,
-    "in": 25.4, "inch": 25.4, "inches": 25.4,
-    "ft": 304.8, "foot": 304.8, "feet": 304.8,
-}
-_UNIT_NAMES = {1000.0: "m", 10.0: "cm", 1.0: "mm", 25.4: "inch", 304.8: "foot"}
-SUFFIXES = (".glb", ".gltf", ".obj", ".off", ".ply", ".stl")  # what `importers.load` reads with `read_mesh`
+SUFFIXES = (".glb", ".gltf", ".obj", ".off", ".ply", ".stl")
 _LINE_FORMATS = (".glb", ".gltf")  # the formats whose line geometry trimesh reads
 _UNIQUE_SUFFIX = re.compile(r"_\d+$")
 
 
-def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None,
-              seams: SeamSettings | None = None) -> Drawing:
-    """Read a mesh scene in millimetres; InputError when it cannot be read.
+def read_mesh(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Drawing:
+    """Read a mesh scene with its seams in millimetres; InputError when it cannot be read or has no seam.
 
-    `chord_tol_mm` is the option every reader takes; mesh lines are polylines already, with
-    nothing to flatten, so it changes nothing here. `units` is the unit of a file that carries
-    none (OBJ, PLY, STL, OFF; default mm). With `seams` the file's bodies are parts and the
-    seams where they touch are found (`importers.seams`) and welded with `seams.label`.
+    Of the options it reads `units` (the unit of a file that carries none: OBJ, PLY, STL, OFF;
+    default mm; refused when it contradicts the file's own), `seams` (the file's bodies are parts
+    and the seams where they touch are found, `importers.seams`, and welded with `seams.label`) and
+    the join tolerance (a mesh without a weld line longer than it has no seams: refused). Mesh lines
+    are polylines already, so the chord tolerance changes nothing here.
     """
+    drawing = read_workpiece(path, options)
+    # a mesh is the part, not a drawing of seams: one without weld lines (an STL read without
+    # --detect-seams) would plan nothing, so it is refused; lines no longer than the join
+    # tolerance are dropped as zero-length when the program is built, so they do not count
+    if not any(is_weld_layer(c.layer) and c.primitive.length > options.join_tol_mm for c in drawing.curves):
+        raise InputError(
+            "the mesh has no seams: no line geometry is named with a WELD label",
+            file=path,
+            hint="name the seam lines with WELD labels (docs/seams.md), or find the seams between the parts "
+                 "with --detect-seams --label 'WELD 0 ...'",
+        )
+    return drawing
+
+
+def read_workpiece(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Drawing:
+    """Read a mesh scene in millimetres as `read_mesh` does, with or without seams (a `--workpiece`)."""
+    seams = options.seams
+    if seams is not None:
+        _check_seam_settings(seams, path)
     suffix = _FilePath(path).suffix.lower()
     if suffix == ".obj":
         scene = _read_obj(path)
@@ -53,23 +65,23 @@ def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None
         scene = _read_trimesh(path, suffix)
 
     warnings = []
-    if units is not None and units.lower() not in _MM_PER_UNIT:
-        raise InputError(f"unknown length unit {units!r}", file=path,
-                         hint="give --units as one of mm, cm, m, inch, foot")
+    units = options.units
     file_units = scene.units
     if file_units is None and suffix in _LINE_FORMATS:
-        file_units = "meters"  # glTF 2.0 specification: "the units for all linear distances are meters"
-    if file_units is not None and file_units not in _MM_PER_UNIT:
+        file_units = "m"  # glTF 2.0 specification: "the units for all linear distances are meters"
+    if file_units is not None and unit_name(file_units) is None:
         raise InputError(f"unknown length unit {file_units!r}", file=path, hint="export in metres or millimetres")
-    if file_units is not None and units is not None and _MM_PER_UNIT[file_units] != _MM_PER_UNIT[units.lower()]:
+    file_units = None if file_units is None else unit_name(file_units)
+    if file_units is not None and units is not None and MM_PER_UNIT[file_units] != MM_PER_UNIT[units]:
         raise InputError(f"the file is in {file_units}, but --units says {units}", file=path,
                          hint="leave --units out for a file that says its units")
     if file_units is None and units is None:
-        mm_per_unit, unit_name = 1.0, "unitless"
-        warnings.append(f"{path}: {suffix[1:].upper()} files carry no units: unitless, read as millimetres (--units names them)")
+        mm_per_unit, unit = 1.0, "unitless"
+        warnings.append(WarningRecord(f"{suffix[1:].upper()} files carry no units: unitless, read as millimetres "
+                                      "(--units names them)", path, None, None, "mesh", WarningCode.UNITLESS))
     else:
-        mm_per_unit = _MM_PER_UNIT[file_units or units.lower()]
-        unit_name = _UNIT_NAMES[mm_per_unit]
+        unit = file_units or units
+        mm_per_unit = MM_PER_UNIT[unit]
 
     curves = []
     for name, points, source in scene.lines:
@@ -117,7 +129,7 @@ def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None
         faces=faces,
         face_layers=face_layers,
         points=(),
-        units=unit_name,
+        units=unit,
         scale_to_mm=mm_per_unit,
         version="",
         encoding="",
@@ -125,6 +137,24 @@ def read_mesh(path: str, *, chord_tol_mm: float = 0.01, units: str | None = None
         skipped=scene.skipped,
         warnings=tuple(warnings),
     )
+
+
+def _check_seam_settings(seams: SeamSettings, file: str) -> None:
+    """The label detected seams are welded with (given, a weld label of type 0), and sane limits."""
+    if not seams.label:
+        raise InputError("--detect-seams needs the WELD label to weld the seams with", file=file,
+                         hint="give --label 'WELD 0 <current> <voltage> <speed> <zone>', or the cell's "
+                              "[seams] default_label")
+    if not (0 < seams.min_angle_rad <= seams.max_angle_rad < math.pi and seams.min_length_m >= 0
+            and seams.setback_m > 0 and 0 < seams.split_rad <= math.pi):
+        raise InputError(f"seam settings out of range: {seams}", file=file,
+                         hint="angles within 0..180 deg with min <= max, lengths 0 or more, a positive set-back")
+    if not parse_label(seams.label, file=file).is_weld:
+        raise InputError(f"the seam label {seams.label!r} is an arc-off label (type 1)", file=file,
+                         layer=seams.label, hint="detected seams are welded: give a type 0 label")
+
+
+READERS = {suffix: read_mesh for suffix in SUFFIXES}  # what `importers.load` reads with this module
 
 
 @dataclass

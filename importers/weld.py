@@ -19,7 +19,7 @@ from .errors import InputError
 from .ir import LayerSummary, Path, Segment, SegmentKind, WeldLabel, WeldProgram, Workpiece
 from .limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
 from .labels import is_weld_layer, label_or_none, uses_underscores
-from cad2robot.core.errors import WarningRecord
+from cad2robot.core.errors import WarningCode, WarningRecord
 from cad2robot.core.curves import Line, Polyline
 from cad2robot.core.units import mm_to_m
 
@@ -63,11 +63,6 @@ def build_program(
 ) -> WeldProgram:
     """Turn a drawing into weld paths and the workpiece; InputError on a bad label or branch, or on
     geometry beyond `limits.max_coordinate_mm` (checked before anything is flattened)."""
-    if not (chord_tol_mm > 0 and join_tol_mm > 0):
-        raise InputError(
-            f"chord tolerance {chord_tol_mm} mm and join tolerance {join_tol_mm} mm must be positive",
-            file=drawing.file,
-        )
     file = drawing.file
     # a reader's warnings are records (or plain text, which keeps its own place)
     warnings = [w if isinstance(w, WarningRecord) else WarningRecord(str(w), source="reader") for w in drawing.warnings]
@@ -75,8 +70,9 @@ def build_program(
     def warn(text, line=None, layer=None):
         warnings.append(WarningRecord(text, file, line, layer, "paths"))
 
-    if drawing.units == "unitless" and not any("unitless" in str(w).lower() for w in warnings):
-        warn("the drawing has no units ($INSUNITS 0 or absent): read as millimetres")
+    if drawing.units == "unitless" and not any(w.code is WarningCode.UNITLESS for w in warnings):
+        warnings.append(WarningRecord("the drawing has no units ($INSUNITS 0 or absent): read as millimetres", file,
+                                      source="paths", code=WarningCode.UNITLESS))
 
     labels: dict[str, WeldLabel | None] = {}
     drawn: list[_Drawn] = []

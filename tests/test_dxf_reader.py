@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from importers.dxf import read_dxf
+from cad2robot.core.errors import WarningCode
 from importers.errors import InputError
 from cad2robot.core.curves import Arc, Composite, Ellipse, Line, Spline
 from support.dxftext import ARC, LINE, block, dxf, insert, lwpoly, mm_header, pairs, polyline, spline
@@ -387,7 +388,7 @@ def test_paper_space_left_out_and_other_types_counted(tmp_path):
     d = read(tmp_path, text, blocks=block("*D1", LINE((0, 0, 0), (5, 0, 0), "A")))
     assert [c.primitive.length for c in d.curves] == [1.0]
     assert d.skipped == {"TEXT": 1, "DIMENSION": 1, "HATCH": 1}
-    assert any("paper-space" in w for w in d.warnings)
+    assert any("paper-space" in w.text for w in d.warnings)
 
 
 # ---- units -------------------------------------------------------------------------------------
@@ -406,7 +407,7 @@ def test_unitless_is_read_as_mm_with_a_warning(tmp_path):
     for header in (mm_header(insunits=0), mm_header(insunits=None), ""):
         d = read_text(tmp_path, dxf(LINE((1, 0, 0), (2, 0, 0)), header=header))
         assert d.units == "unitless" and d.scale_to_mm == 1.0
-        assert any("unitless" in w for w in d.warnings)
+        assert [w.code for w in d.warnings] == [WarningCode.UNITLESS]
 
 
 def test_inch_insert_scales_the_block_too(tmp_path):
@@ -471,7 +472,7 @@ def test_only_entities_section_garbage_after_eof_and_no_eof(tmp_path):
     d = read_text(tmp_path, text + "garbage\n\x1a\nodd")
     assert d.curves[0].primitive.length == 5 and d.version == ""
     d = read_text(tmp_path, text[: -len("0\nEOF\n")])
-    assert len(d.curves) == 1 and any("EOF" in w for w in d.warnings)
+    assert len(d.curves) == 1 and any("EOF" in w.text for w in d.warnings)
 
 
 # ---- bad files ---------------------------------------------------------------------------------

@@ -157,7 +157,7 @@ def test_undecodable_bytes_take_the_text_path_and_its_warning(tmp_path, monkeypa
     path.write_bytes(data)
     assert dxf_tags.load_tags(data, str(path)).buf is None
     drawing = read_dxf(path)
-    assert any("U+FFFD" in w for w in drawing.warnings) and "B\ufffdD" in {c.layer for c in drawing.curves}
+    assert any("U+FFFD" in w.text for w in drawing.warnings) and "B\ufffdD" in {c.layer for c in drawing.curves}
 
 
 BAD = {

@@ -75,14 +75,16 @@ def test_repeated_label_names_made_unique_by_trimesh_still_read(tmp_path):
 
 
 def test_stl_is_workpiece_only_and_unitless(tmp_path):
-    from importers.mesh import read_mesh
+    from cad2robot.core.errors import WarningCode
+    from importers.mesh import read_workpiece
 
     trimesh.creation.box(extents=(300, 200, 10)).export(tmp_path / "plate.stl")
-    drawing = read_mesh(str(tmp_path / "plate.stl"))
+    drawing = read_workpiece(str(tmp_path / "plate.stl"))
     assert drawing.curves == () and drawing.units == "unitless"
     assert drawing.faces.shape == (12, 3, 3)
     assert np.abs(drawing.faces[:, :, 0]).max() == pytest.approx(150)  # read as mm
-    assert any("no units" in w for w in drawing.warnings)
+    assert [w.code for w in drawing.warnings] == [WarningCode.UNITLESS]
+    assert "STL files carry no units" in drawing.warnings[0].text
     # as the drawing to weld, a mesh without seams is refused (tests/test_mesh_seams.py)
     with pytest.raises(InputError, match="the mesh has no seams"):
         load(tmp_path / "plate.stl")

@@ -15,6 +15,7 @@ import trimesh
 
 import cad2robot
 from cad2robot.cli import main
+from cad2robot.core.errors import WarningCode
 from importers.errors import InputError
 from importers.ir import SegmentKind
 from support import REPO
@@ -71,7 +72,7 @@ def test_obj_units_option_scales_a_file_without_units(tmp_path):
     program = cad2robot.load(SAMPLES / "tjoint_labelled.obj", units="cm")
     assert program.units == "cm"
     assert mm(program.paths[0].segments[1].points_m[0]) == pytest.approx([200, 1050, 100])
-    assert not any("no units" in w for w in program.warnings)
+    assert not any(w.code is WarningCode.UNITLESS for w in program.warnings)
 
 
 def test_obj_errors_name_the_line(tmp_path):
@@ -156,9 +157,9 @@ def test_a_mesh_without_seams_is_refused_without_detect_seams(tmp_path, capsys):
     assert "the mesh has no seams" in err and "--detect-seams" in err and len(err.strip().splitlines()) == 1
 
 
-def test_units_and_detect_seams_are_refused_for_a_dxf():
-    with pytest.raises(InputError, match="applies to mesh files"):
-        cad2robot.load(SAMPLES / "book_linear_weld.dxf", units="mm")
+def test_detect_seams_is_refused_for_a_dxf():
+    with pytest.raises(InputError, match="--detect-seams applies to mesh files, not .dxf drawings"):
+        cad2robot.load(SAMPLES / "book_linear_weld.dxf", detect_seams=True, label=LABEL)
 
 
 # ---------------------------------------------------------------- detected seams
@@ -370,7 +371,7 @@ def test_every_command_that_reads_a_drawing_takes_the_mesh_options(command):
     args = parser.parse_args([command, "x.stl", "--detect-seams", "--label", LABEL, "--units", "inch"]
                              + ([] if command == "inspect" else ["--robot", "irb1400"]))
     options = reader_options(args)
-    assert (options["detect_seams"], options["label"], options["units"]) == (True, LABEL, "inch")
+    assert (options.seams.label, options.units) == (LABEL, "inch")
 
 
 def test_preview_page_of_detected_seams(tmp_path):

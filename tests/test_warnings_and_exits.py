@@ -10,7 +10,7 @@ import pytest
 
 import cad2robot
 from cad2robot.cli import main
-from cad2robot.core.errors import WarningRecord
+from cad2robot.core.errors import WarningCode, WarningRecord
 from support.dxfwriter import DxfWriter
 from support.sample_drawings import BOOK_APPROACH, BOOK_ESCAPE, BOOK_WELD, book_linear_weld
 
@@ -68,7 +68,7 @@ def test_report_json_carries_the_warnings_and_compile_says_them_before_writing(u
     assert main(["check", str(unitless), "--robot", "irb1400", "--report", str(report)]) == 0
     warnings = json.loads(report.read_text())["warnings"]
     assert warnings == [{"source": "dxf", "file": str(unitless), "line": _insunits_line(unitless), "layer": None,
-                         "text": "$INSUNITS is 0 (unitless): the drawing is read as millimetres",
+                         "text": "$INSUNITS is 0 (unitless): the drawing is read as millimetres", "code": "unitless",
                          "message": f"{unitless}:{_insunits_line(unitless)}: $INSUNITS is 0 (unitless): the drawing "
                                     "is read as millimetres"}]
     # compile: the warnings are handed over once the drawing is read, before any file exists
@@ -78,6 +78,18 @@ def test_report_json_carries_the_warnings_and_compile_says_them_before_writing(u
                                warn=lambda found: seen.append((tuple(found), out.exists() and any(out.iterdir()))))
     assert seen == [(result.planned.weld_program.warnings, False)]
     assert json.loads((tmp_path / "compile.json").read_text())["warnings"] == warnings
+
+
+def test_a_cache_hit_hands_over_the_same_warning_records(unitless, tmp_path):
+    seen = []
+    for run in ("planned", "cached"):
+        result = cad2robot.compile(unitless, robot="irb1400", out_dir=tmp_path / run, cache=tmp_path / "cache",
+                                   warn=lambda found: seen.append(tuple(found)))
+        assert result.cached == (run == "cached")
+    planned, cached = seen
+    assert all(isinstance(w, WarningRecord) for w in cached)
+    assert cached == planned  # the stored records read back: text, place, source and code
+    assert [w.code for w in cached] == [WarningCode.UNITLESS]
 
 
 def test_the_r12_label_warning_and_a_reader_warning_reach_check(tmp_path, capsys):

@@ -250,19 +250,29 @@ def test_load_dispatch_errors(tmp_path):
         load(tmp_path / "missing.dxf")
 
 
-def test_loader_table_is_built_from_the_suffixes_each_format_owns():
-    assert set(importers.LOADERS) == set(dxf.SUFFIXES) | set(mesh.SUFFIXES)
-    assert not set(dxf.SUFFIXES) & set(mesh.SUFFIXES)
-    assert all(importers.LOADERS[s] is dxf.read_dxf for s in dxf.SUFFIXES)
-    assert all(importers.LOADERS[s] is mesh.read_mesh for s in mesh.SUFFIXES)
-    assert set(mesh.SUFFIXES) == {".glb", ".gltf", ".obj", ".off", ".ply", ".stl"}
+def test_loader_table_is_built_from_the_entries_each_format_exports():
+    assert importers.LOADERS == {**dxf.READERS, **mesh.READERS}
+    assert not set(dxf.READERS) & set(mesh.READERS)
+    assert set(dxf.READERS) == {".dxf"}
+    assert set(mesh.READERS) == {".glb", ".gltf", ".obj", ".off", ".ply", ".stl"}
+
+
+def test_every_reader_takes_the_path_and_the_one_options_record():
+    import inspect
+
+    from importers.options import ReaderOptions
+
+    for suffix, reader in importers.LOADERS.items():
+        parameters = list(inspect.signature(reader).parameters.values())
+        assert [p.name for p in parameters] == ["path", "options"], suffix
+        assert parameters[1].default == ReaderOptions()
 
 
 def test_load_reads_a_drawing_with_the_suffix_reader_then_builds_the_program_once(tmp_path, monkeypatch):
     calls = []
 
-    def read_part(path, *, chord_tol_mm):
-        calls.append((path, chord_tol_mm))
+    def read_part(path, options):
+        calls.append((path, options.chord_tol_mm))
         return drawing((APPROACH, line(P0, P1)), (WELD, line(P1, P2)), (WELD, line(P3, P2)))
 
     built = []

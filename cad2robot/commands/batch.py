@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import contextlib
 import copyreg
+import dataclasses
 import io
 import json
 import os
@@ -25,10 +26,16 @@ from dataclasses import dataclass, field
 from pathlib import Path, PurePath
 from types import MappingProxyType
 
+from typing import TYPE_CHECKING
+
 from cad2robot.core.errors import Cad2RobotError
 from cad2robot.core.files import OutputError, write_atomically
 from cad2robot.options import add_cell_arguments, add_reader_arguments, cell_from_args, reader_options
 from cad2robot.progress import Progress
+
+if TYPE_CHECKING:
+    from cad2robot.api import EmitOptions
+    from importers.options import ReaderOptions
 
 BATCH_JSON = "batch.json"
 DASK_HINT = "install it with pip install 'cad2robot[dask]' (dask and distributed)"
@@ -63,11 +70,8 @@ class Job:
     drawing: bytes
     workpieces: tuple  # ((path as given, bytes), ...)
     cell: bytes  # the loaded Cell, pickled (`cell_bytes`)
-    target: str | None
-    simulate: bool
-    force_target: bool
-    chord_tol_mm: float
-    join_tol_mm: float
+    reading: ReaderOptions  # every reader option, as given (its workpieces as given: the worker's copies replace them)
+    emitting: EmitOptions
     environment: tuple = ()  # (name, value or None) of OUTPUT_ENVIRONMENT, as this process has them
 
 
@@ -149,10 +153,9 @@ def run_job(job: Job) -> JobResult:
 
         try:
             cell = pickle.loads(job.cell)
+            reading = dataclasses.replace(job.reading, workpiece=tuple(workpieces))
             with _environment(dict(job.environment)):
-                out = compile_files(path, cell, job.target, simulate=job.simulate, force_target=job.force_target,
-                                    reader_options={"chord_tol_mm": job.chord_tol_mm, "join_tol_mm": job.join_tol_mm,
-                                                    "workpiece": tuple(workpieces)})
+                out = compile_files(path, cell, reading=reading, emitting=job.emitting)
         except Cad2RobotError as error:
             failures = tuple({k: (as_given(v) if isinstance(v, str) else v) for k, v in f.to_dict().items()}
                              for f in getattr(error, "failures", ()))
@@ -225,7 +228,8 @@ def _result_of(future, job: Job) -> JobResult:
 
 # ------------------------------------------------------------------------------------- the command
 
-def _read_job(index: int, given: str, args, cell: bytes, options: dict) -> Job | JobResult:
+def _read_job(index: int, given: str, cell: bytes, reading: ReaderOptions, emitting: EmitOptions) -> Job | JobResult:
+    from cad2robot.cache import OUTPUT_ENVIRONMENT
     from importers.errors import InputError
 
     try:
@@ -233,11 +237,8 @@ def _read_job(index: int, given: str, args, cell: bytes, options: dict) -> Job |
     except OSError:
         return JobResult(index, "failed", InputError.exit_code,
                          error=str(InputError("no such file", file=given, hint="check the path")))
-    workpieces = tuple((w, Path(w).read_bytes()) for w in options["workpiece"])
-    from cad2robot.cache import OUTPUT_ENVIRONMENT
-
-    return Job(index, given, drawing, workpieces, cell, args.target, args.simulate, args.force_target,
-               options["chord_tol_mm"], options["join_tol_mm"],
+    workpieces = tuple((w, Path(w).read_bytes()) for w in reading.workpiece)
+    return Job(index, given, drawing, workpieces, cell, reading, emitting,
                tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT))
 
 
@@ -255,7 +256,7 @@ def _check_names(inputs: list[str]) -> None:
 
 
 def run(args) -> int:
-    from cad2robot.api import cache_key, choose_target
+    from cad2robot.api import EmitOptions, cache_key, choose_target
     from cad2robot.cache import Cache
     from importers.errors import InputError
 
@@ -267,10 +268,11 @@ def run(args) -> int:
         except ImportError:
             raise InputError("--dask-scheduler needs Dask, which is not installed", hint=DASK_HINT) from None
     _check_names(args.inputs)
-    cell = cell_from_args(args)
-    choose_target(cell.robot, args.target, args.force_target)  # a wrong target is said before any plan
-    options = reader_options(args)
-    for mesh in options["workpiece"]:
+    cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
+    emitting = EmitOptions(target=args.target, simulate=args.simulate, force_target=args.force_target)
+    choose_target(cell.robot, emitting.target, emitting.force_target)  # a wrong target is said before any plan
+    reading = reader_options(args, cell)  # one record for every job, the cache key and the Dask workers alike
+    for mesh in reading.workpiece:
         if not Path(mesh).is_file():
             raise InputError("no such workpiece file", file=mesh, hint="check the --workpiece path")
     store = Cache(args.cache) if args.cache else None
@@ -280,13 +282,12 @@ def run(args) -> int:
     keys: dict[int, str] = {}
     todo: list[Job] = []
     for index, given in enumerate(args.inputs):
-        job = _read_job(index, given, args, packed, options)
+        job = _read_job(index, given, packed, reading, emitting)
         if isinstance(job, JobResult):
             results[index] = job
             continue
         if store is not None:
-            keys[index] = cache_key(given, cell, args.target, simulate=args.simulate, force_target=args.force_target,
-                                    reader_options=options)
+            keys[index] = cache_key(given, cell, reading, emitting)
             entry = store.get(keys[index])
             if entry is not None:
                 results[index] = JobResult(index, "cached", 0, entry.files, entry.report)

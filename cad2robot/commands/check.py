@@ -27,7 +27,7 @@ def run(args) -> int:
     from cad2robot.api import load, plan
 
     cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
-    program = load(args.file, cell=cell, **reader_options(args))
+    program = load(args.file, reader_options(args, cell))
     print_warnings("check", program.warnings)
     progress = Progress()
     try:

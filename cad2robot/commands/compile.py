@@ -32,15 +32,19 @@ def add_arguments(parser) -> None:
 
 
 def run(args) -> int:
-    from cad2robot.api import compile
+    from cad2robot.api import CompileOptions, EmitOptions, compile
 
+    cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
+    reading = reader_options(args, cell)
+    emitting = EmitOptions(target=args.target, simulate=args.simulate, force_target=args.force_target,
+                           name=args.name, main=args.main)
     progress = Progress()
+    compiling = CompileOptions(out_dir=args.output_dir, report=args.report, trajectory=args.trajectory,
+                               preview=args.preview, cache=args.cache, progress=progress,
+                               warn=lambda found: print_warnings("compile", found))
     try:
-        result = compile(args.file, robot=args.robot, target=args.target, out_dir=args.output_dir,
-                         cell=cell_from_args(args), simulate=args.simulate, force_target=args.force_target,
-                         report=args.report, trajectory=args.trajectory, preview=args.preview, progress=progress,
-                         reader_options=reader_options(args), name=args.name, main=args.main,
-                         warn=lambda found: print_warnings("compile", found), cache=args.cache)
+        result = compile(args.file, cell=cell, reading=reading, emitting=emitting,
+                         compiling=compiling)
     finally:
         progress.close()
     report = result.report

@@ -30,7 +30,7 @@ def add_arguments(parser) -> None:
 def run(args) -> int:
     from cad2robot.api import load
 
-    program = load(args.file, **reader_options(args))
+    program = load(args.file, reader_options(args))
     print_warnings("inspect", program.warnings)
     text = dumps(program_json(program)) if args.json else table(program, args.verbose)
     print(text)

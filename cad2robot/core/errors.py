@@ -5,6 +5,7 @@ The CLI catches `Cad2RobotError` once and prints `str(error)` as a single line.
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass
 
 
@@ -57,14 +58,25 @@ class Cad2RobotError(Exception):
         return " ".join(text.split())
 
 
+class WarningCode(enum.Enum):
+    """What kind of thing a warning is, for code that acts on it (tests, `weld`'s own unit warning).
+
+    The value is what report.json and `inspect --json` write as the warning's "code".
+    """
+
+    UNITLESS = "unitless"  # the drawing says no length unit (or one not known): read as millimetres
+    UNITS_OVERRIDDEN = "units-overridden"  # `--units` replaced the unit the drawing says
+
+
 @dataclass(frozen=True)
 class WarningRecord:
     """Something a stage noticed and went on with (a unitless drawing read as mm, a block left out).
 
     `source` names the stage that said it ("dxf", "mesh", "paths", ...); `file`, `line` and
-    `layer` are its place as far as known, `text` what it is. Every command prints `str()` (one
-    line, place first) to stderr; report.json carries `to_dict()`; `--strict` makes the first one
-    an error (`as_error`).
+    `layer` are its place as far as known, `text` what it is, `code` its kind where code acts on it
+    (`WarningCode`, else None). Every command prints `str()` (one line, place first) to stderr;
+    report.json carries `to_dict()` (`from_dict` reads it back); `--strict` makes the first one an
+    error (`as_error`).
     """
 
     text: str
@@ -72,6 +84,7 @@ class WarningRecord:
     line: int | None = None
     layer: str | None = None
     source: str = "reader"
+    code: WarningCode | None = None
 
     def where(self) -> str:
         return place(self.file, self.line, self.layer)
@@ -80,13 +93,16 @@ class WarningRecord:
         where = self.where()
         return " ".join((f"{where}: {self.text}" if where else self.text).split())
 
-    def __contains__(self, part: str) -> bool:
-        """Text search, as on the plain strings warnings used to be: `"unitless" in warning`."""
-        return part in str(self)
-
     def to_dict(self) -> dict:
         return {"source": self.source, "file": self.file, "line": self.line, "layer": self.layer, "text": self.text,
-                "message": str(self)}
+                "code": None if self.code is None else self.code.value, "message": str(self)}
+
+    @classmethod
+    def from_dict(cls, data: dict) -> WarningRecord:
+        """The record `to_dict` wrote (report.json's "warnings"); an unknown code is read as None."""
+        code = {c.value: c for c in WarningCode}.get(data.get("code"))
+        return cls(data["text"], data.get("file"), data.get("line"), data.get("layer"), data.get("source", "reader"),
+                   code)
 
     def as_error(self, error_type=None) -> Cad2RobotError:
         """The warning as an error of `error_type` (exit 2) with its place, for `--strict`."""

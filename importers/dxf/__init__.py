@@ -3,6 +3,6 @@
 Layers: `tags` (bytes -> pairs), `batch` and `entities` (geometry), `reader` (sections, blocks).
 """
 
-from .reader import SUFFIXES, read_dxf
+from .reader import READERS, SUFFIXES, read_dxf
 
-__all__ = ["SUFFIXES", "read_dxf"]
+__all__ = ["READERS", "SUFFIXES", "read_dxf"]

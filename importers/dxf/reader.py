@@ -13,9 +13,10 @@ import numpy as np
 
 from ..drawing import Drawing, DrawingCurve
 from ..errors import InputError
-from cad2robot.core.errors import WarningRecord
+from cad2robot.core.errors import WarningCode, WarningRecord
 from ..ir import Source
 from ..limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
+from ..options import DEFAULT_READER_OPTIONS, MM_PER_UNIT, ReaderOptions
 from . import entities as ent
 from .batch import PAPER, batch_entities
 from .bulk import Group, one_by_one
@@ -673,18 +674,22 @@ _SIMPLE = {
 }
 _PARSERS = set(_SIMPLE) | {"LWPOLYLINE", "SPLINE", "HELIX", "POLYLINE", "INSERT", "VERTEX", "SEQEND"}
 
-SUFFIXES = (".dxf",)  # what `importers.load` reads with `read_dxf`
+SUFFIXES = (".dxf",)
 
 
-def read_dxf(path, *, chord_tol_mm: float = 0.01, limits: ReaderLimits = DEFAULT_LIMITS) -> Drawing:
+def read_dxf(path, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Drawing:
     """Read an ASCII DXF file (R12 ... R2018) into a `Drawing` in WCS millimetres.
 
-    Raises `InputError` (with file and line) for anything that cannot be read as given, or that
-    exceeds `limits` (entities after block expansion, nesting depth, block placements).
+    Of the options it reads the chord tolerance, `units` (overrides `$INSUNITS`, with a warning
+    when they disagree) and the limits. Raises `InputError` (with file and line) for anything that
+    cannot be read as given, or that exceeds the limits (entities after block expansion, nesting
+    depth, block placements), and for `seams`, which only a mesh has.
     """
     file = str(path)
-    if not chord_tol_mm > 0:
-        raise InputError(f"chord tolerance {chord_tol_mm} mm must be positive")
+    if options.seams is not None:
+        raise InputError("--detect-seams applies to mesh files, not .dxf drawings", file=file,
+                         hint="a DXF draws its seams on WELD layers")
+    chord_tol_mm, limits = options.chord_tol_mm, options.limits
     try:
         data = Path(path).read_bytes()
     except OSError as error:
@@ -696,10 +701,10 @@ def read_dxf(path, *, chord_tol_mm: float = 0.01, limits: ReaderLimits = DEFAULT
     try:
         tags = load_tags(data, file)
         del data
-        units, scale, warning = units_of(tags, file)
+        units, scale, warning = _drawing_units(tags, file, options.units)
         reader = _Reader(tags, file, float(chord_tol_mm), scale, limits)
-        if warning:
-            reader.warnings.append(WarningRecord(warning, file, tags.insunits_line, None, "dxf"))
+        if warning is not None:
+            reader.warnings.append(warning)
         reader.run()
     except RecursionError:
         raise InputError("blocks nested too deeply to read", file=file, hint="explode some blocks") from None
@@ -722,3 +727,24 @@ def read_dxf(path, *, chord_tol_mm: float = 0.01, limits: ReaderLimits = DEFAULT
         warnings=tuple(reader.warnings),
         chord_tol_mm=float(chord_tol_mm),
     )
+
+
+def _drawing_units(tags: Tags, file: str, stated: str | None) -> tuple[str, float, WarningRecord | None]:
+    """(unit name, mm per drawing unit, warning or None): `$INSUNITS`, or the `--units` stated for it."""
+    if stated is None:
+        units, scale, warning = units_of(tags, file)
+        return units, scale, None if warning is None else WarningRecord(warning, file, tags.insunits_line, None, "dxf",
+                                                                        WarningCode.UNITLESS)
+    scale = MM_PER_UNIT[stated]
+    try:
+        own, own_scale, _ = units_of(tags, file)
+    except InputError:  # a $INSUNITS that is no number says nothing the stated unit could contradict
+        own, own_scale = f"{tags.insunits!r} (not a unit code)", None
+    if own == "unitless" or own_scale == scale:
+        return stated, scale, None  # the drawing says nothing else: no doubt to report
+    text = (f"$INSUNITS says the drawing is in {own}, but --units {stated} overrides it: "
+            f"read as {stated} ({scale:g} mm per drawing unit)")
+    return stated, scale, WarningRecord(text, file, tags.insunits_line, None, "dxf", WarningCode.UNITS_OVERRIDDEN)
+
+
+READERS = {suffix: read_dxf for suffix in SUFFIXES}  # what `importers.load` reads with this module
