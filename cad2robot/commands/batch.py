@@ -166,7 +166,25 @@ def run_job(job: Job) -> JobResult:
             return JobResult(job.index, "failed", 1, error=as_given(
                 f"internal error {type(error).__name__}: {error} (at {PurePath(where.filename).name}:{where.lineno}; "
                 "please report it with the drawing)"), seconds=time.perf_counter() - start)
-    return JobResult(job.index, "compiled", 0, out.programs, out.report, seconds=time.perf_counter() - start)
+    return JobResult(job.index, "compiled", 0, out.programs, _report_as_given(out.report, as_given),
+                     seconds=time.perf_counter() - start)
+
+
+def _report_as_given(report: bytes, as_given) -> bytes:
+    """report.json with the worker's copies named by the paths the user gave (the warnings' places), so that
+    it is the report `compile` writes, and the cache entry it goes into serves both alike."""
+    def given(value):
+        if isinstance(value, str):
+            return as_given(value)
+        if isinstance(value, list):
+            return [given(v) for v in value]
+        if isinstance(value, dict):
+            return {k: given(v) for k, v in value.items()}
+        return value
+
+    document = json.loads(report)
+    # report_text's layout; values read back from JSON are written back to the same text
+    return (json.dumps(given(document), indent=2, allow_nan=False) + "\n").encode("utf-8")
 
 
 # ------------------------------------------------------------------------------------- engines

@@ -738,12 +738,13 @@ def _drawing_units(tags: Tags, file: str, stated: str | None) -> tuple[str, floa
     scale = MM_PER_UNIT[stated]
     try:
         own, own_scale, _ = units_of(tags, file)
-    except InputError:  # a $INSUNITS that is no number says nothing the stated unit could contradict
-        own, own_scale = f"{tags.insunits!r} (not a unit code)", None
-    if own == "unitless" or own_scale == scale:
-        return stated, scale, None  # the drawing says nothing else: no doubt to report
-    text = (f"$INSUNITS says the drawing is in {own}, but --units {stated} overrides it: "
-            f"read as {stated} ({scale:g} mm per drawing unit)")
+    except InputError:  # a $INSUNITS that is no integer: the stated unit replaces it, and that is said
+        text = f"$INSUNITS {tags.insunits!r} is not a unit code; read as {stated} (--units {stated})"
+    else:
+        if own == "unitless" or own_scale == scale:
+            return stated, scale, None  # the drawing says nothing else: no doubt to report
+        text = (f"$INSUNITS says the drawing is in {own}, but --units {stated} overrides it: read as {stated} "
+                f"({scale:g} mm per drawing unit, not {own_scale:g})")
     return stated, scale, WarningRecord(text, file, tags.insunits_line, None, "dxf", WarningCode.UNITS_OVERRIDDEN)
 
 
