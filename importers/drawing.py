@@ -46,5 +46,5 @@ class Drawing:
     encoding: str  # Python codec used for text
     layers: tuple[str, ...] = ()  # LAYER table entries, exactly as named
     skipped: dict[str, int] = field(default_factory=dict)  # entity type -> count not read
-    warnings: tuple = ()  # WarningRecord (the DXF reader) or plain text that names its own place
+    warnings: tuple = ()  # WarningRecords (a plug-in reader may give plain text that names its own place)
     chord_tol_mm: float | None = None  # the tolerance every curve's points_mm was flattened at, if one
