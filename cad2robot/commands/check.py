@@ -33,7 +33,7 @@ def run(args) -> int:
         from compiler.cell import origin_lines
 
         print("\n".join(origin_lines(cell)))
-    program = load(args.file, cell=cell, **reader_options(args))
+    program = load(args.file, reader_options(args, cell))
     print_warnings("check", program.warnings)
     progress = Progress()
     try:
