@@ -14,7 +14,9 @@ import numpy as np
 import pytest
 
 import cad2robot
-from cad2robot.api import cache_key
+from cad2robot.api import EmitOptions, cache_key
+from importers.options import ReaderOptions
+from importers.seams import SeamSettings
 from support import REPO
 
 BOOK = REPO / "samples" / "book_linear_weld.dxf"
@@ -100,14 +102,14 @@ def cell():
     return cad2robot.load_cell("irb1400")
 
 
-def key_of(cell, **options):
-    reader = options.pop("reader_options", {})
-    return cache_key(BOOK, cell, "rapid", reader_options=reader, **options)
+def key_of(cell, target="rapid", **options):
+    reader = ReaderOptions.of(**options.pop("reader_options", {}))
+    return cache_key(BOOK, cell, reader, EmitOptions(target=target, **options))
 
 
 def cell_key(cell):
     # forced: a changed controller or language must not stop the key from being made
-    return cache_key(BOOK, cell, "rapid", force_target=True)
+    return key_of(cell, force_target=True)
 
 
 def test_every_cell_field_changes_the_key(cell):
@@ -135,8 +137,9 @@ def test_the_walk_reaches_the_fixtures_and_the_torch_chain(cell):
 
 
 READER_OPTIONS = [
-    {"chord_tol_mm": 0.05}, {"chord_tol_mm": 0.02}, {"join_tol_mm": 0.01}, {"join_tol_mm": 0.02},
-    {"units": "mm"}, {"units": "in"}, {"detect_seams": True}, {"label": "WELD 0 180 22.5 8 0"},
+    {"chord_tol_mm": 0.05}, {"chord_tol_mm": 0.02}, {"join_tol_mm": 0.03}, {"join_tol_mm": 0.02},
+    {"units": "mm"}, {"units": "inch"}, {"seams": SeamSettings()},
+    {"seams": SeamSettings(label="WELD 0 180 22.5 8 0")},
     {"strict": True},
 ]
 
@@ -160,9 +163,9 @@ def test_every_emit_option_changes_the_key(cell):
     keys = {
         "default": key_of(cell),
         "simulate": key_of(cell, simulate=True),
-        "force_target": cache_key(BOOK, cell, "rapid", force_target=True),
+        "force_target": key_of(cell, force_target=True),
         "name": key_of(cell, name="other"),
         "main": key_of(cell, main=True),
-        "target": cache_key(BOOK, cell, "rapid-s4c"),
+        "target": key_of(cell, "rapid-s4c"),
     }
     assert len(set(keys.values())) == len(keys), keys
