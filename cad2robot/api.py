@@ -253,6 +253,9 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
 
     from cad2robot.cache import Cache
 
+    from cad2robot.core.files import check_folder
+
+    check_folder(out_dir, "-o")  # before planning: a file in the way is known at once
     if cell is None:
         cell = load_cell(robot, cell_file)
     options = dict(reader_options or {})

@@ -16,6 +16,7 @@ import numpy as np
 
 from compiler import constraints
 from compiler.bodies import build_scene, clearances, near_seam
+from compiler.diagnoses import name_gaps, restart_can_help, unit_hint
 from compiler.errors import PlanningError
 from compiler.motions import build_motions, joint_move_ends
 from compiler.path import build_path
@@ -67,7 +68,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
         progress(len(paths), len(paths), "timing")
     if failures:
         splittable = any(solution is None and not pm.failures and can_split(pm.path)
-                         for pm, solution in zip(paths, solutions))
+                         and restart_can_help(pm, failures, cell) for pm, solution in zip(paths, solutions))
         raise _failed(cell, program, paths, solutions, failures, scene, stats, "configuration search",
                       restarts=restarts, splittable=splittable, tried=settings.allow_restarts)
 
@@ -129,10 +130,15 @@ def _failed(cell, program, paths, solutions, failures, scene, stats, stage, *, t
         shown = solutions
         motions, blocks, trajectory, timeline = built
     placed = [_place(f, cell, paths, shown, motions, trajectory, scene, transits) for f in failures]
+    # causes the checks cannot see: a gap at a path's end is named first in the failures on that path;
+    # a drawing out of reach that would be in reach in other units gets that as its advice
+    named = name_gaps(placed, program, paths)
+    lead = next((k for k, (a, b) in enumerate(zip(placed, named)) if a is not b), 0)
+    placed, units = named, unit_hint(program, paths, named, cell)
     report = build_report(cell, motions, paths, shown, blocks, timeline, failures=placed, stopped_at=stage)
     if restarts:
         report = replace(report, restarts=tuple(restarts))
-    error = _planning_error(cell, placed, restarts, splittable, tried)
+    error = _planning_error(cell, placed, restarts, splittable and units is None, tried, units, lead)
     error.report = report
     error.partial = PlannedProgram(name=_name(program), source_file=program.source_file, robot=cell.robot, cell=cell,
                                    motions=tuple(motions or ()), trajectory=trajectory, report=report,
@@ -233,17 +239,20 @@ def _sample_of(pm, failure) -> int | None:
     return next((k for k in range(n) if at(k)), None)
 
 
-def _planning_error(cell, failures, restarts=(), splittable=False, tried=False) -> PlanningError:
+def _planning_error(cell, failures, restarts=(), splittable=False, tried=False, units=None, lead=0) -> PlanningError:
+    """The error of a failed plan: failure `lead` said first (a failure with a named cause), the advice
+    that a restart or other units may cure it where they can."""
     count = len(failures)
     more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
-    # a weld that no one configuration makes may plan in parts, if the process allows restarts
-    offer = None
-    if splittable and tried:
+    # a weld that no one configuration makes may plan in parts, if the process allows restarts; a drawing
+    # out of reach as read is probably in other units, and no restart brings it nearer
+    offer = units
+    if offer is None and splittable and tried:
         offer = f"no split of a failing path into at most {MAX_PARTS} parts with restarts plans either"
-    elif splittable:
+    elif offer is None and splittable:
         offer = ("a path that fails may plan in parts with restarts if the cell allows them "
                  "([weld] allow_restarts = true)")
-    return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
+    return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[lead].message}{more}",
                          hint=offer, failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
                                                               failures=tuple(failures), planned=False,
                                                               restarts=tuple(restarts)))

@@ -132,6 +132,20 @@ class Workpiece:
     edges_m: tuple[np.ndarray, ...] = ()  # flattened workpiece curves, each (N, 3), for previews
 
 
+@dataclass(frozen=True)
+class PathGap:
+    """Two path ends closer than `importers.weld.GAP_MM` (1 mm) that were not joined: farther apart than the join
+    tolerance. Most often one path drawn with a gap, rarely two paths meant to be apart; the reader
+    warns (`text`), and a plan that fails on either path names the gap first."""
+
+    gap_mm: float  # distance between the two ends
+    paths: tuple[int, int]  # 0-based indices into WeldProgram.paths as loaded (equal: a nearly closed path)
+    sources: tuple[Source, Source]  # the entities whose ends they are, in the order of `paths`
+    join_tol_mm: float  # the join tolerance the drawing was read with
+    joining_tol_mm: float  # a --join-tol-mm that would join the two ends
+    text: str  # what the warning says: where the gap is and how to join it
+
+
 @dataclass(frozen=True, eq=False)
 class WeldProgram:
     """A whole drawing as the compiler sees it."""
@@ -142,3 +156,7 @@ class WeldProgram:
     workpiece: Workpiece
     skipped: dict[str, int] = field(default_factory=dict)  # entity type -> count not read
     warnings: tuple = ()  # cad2robot.core.errors.WarningRecord: what the readers noticed, with its place
+    gaps: tuple[PathGap, ...] = ()  # path ends under 1 mm apart that were not joined (also warned)
+    # millimetres per drawing unit applied when read (1.0 for mm and for a unitless drawing read as mm):
+    # with `units`, what the planner needs to say that a part out of reach is probably in other units
+    mm_per_unit: float = 1.0

@@ -112,3 +112,41 @@ def uses_underscores(label: WeldLabel) -> bool:
     """The label was read from the `_`-separated R12 form (its decimals may have been lost)."""
     stripped = label.text.strip()
     return len(stripped) > 4 and stripped[4] == "_"
+
+
+_FIRST_WORD = re.compile(r"[^\W\d_]+")  # the leading run of letters: `WEDL` of `WEDL 0 150 ...`
+TYPO_DISTANCE = 2  # edits (with swaps of neighbours) from WELD that still read as a misspelt WELD
+
+
+def _edits(a: str, b: str) -> int:
+    """Edit distance counting a swap of two neighbouring letters as one edit (optimal string alignment)."""
+    rows = [list(range(len(b) + 1))]
+    for i, ca in enumerate(a, start=1):
+        row = [i] + [0] * len(b)
+        for j, cb in enumerate(b, start=1):
+            row[j] = min(rows[-1][j] + 1, row[j - 1] + 1, rows[-1][j - 1] + (ca != cb))
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                row[j] = min(row[j], rows[-2][j - 2] + 1)
+        rows.append(row)
+    return rows[-1][-1]
+
+
+def misspelt_weld(name: str) -> str | None:
+    """The first word of a workpiece layer that reads as a misspelt WELD (`WEDL`, `WLED`, `WEL`, `WELF`):
+    within TYPO_DISTANCE edits of WELD while the rest of the name parses as a label; None otherwise.
+
+    A plain workpiece name (`PLATE`, `WEB`, `WELDING_TABLE`) has no label after its first word, so it
+    is never taken for one.
+    """
+    stripped = name.strip()
+    match = _FIRST_WORD.match(stripped)
+    if match is None or is_weld_layer(stripped):
+        return None
+    word = match.group()
+    if _edits(word.upper(), "WELD") > TYPO_DISTANCE:
+        return None
+    try:
+        parse_label("WELD" + stripped[match.end():])
+    except InputError:
+        return None
+    return word

@@ -16,15 +16,19 @@ from scipy.spatial import cKDTree
 
 from .drawing import Drawing, DrawingCurve
 from .errors import InputError
-from .ir import LayerSummary, Path, Segment, SegmentKind, WeldLabel, WeldProgram, Workpiece
+from .ir import LayerSummary, Path, PathGap, Segment, SegmentKind, WeldLabel, WeldProgram, Workpiece
 from .limits import DEFAULT_LIMITS, ReaderLimits, raise_hint
-from .labels import is_weld_layer, label_or_none, uses_underscores
+from .labels import is_weld_layer, label_or_none, misspelt_weld, uses_underscores
 from cad2robot.core.errors import WarningRecord
 from cad2robot.core.curves import Line, Polyline
 from cad2robot.core.units import mm_to_m
 
 DEFAULT_CHORD_TOL_MM = 0.01
 DEFAULT_JOIN_TOL_MM = 0.01
+# Path ends closer than this but not joined are a gap worth a warning: no welder leaves a gap under a
+# millimetre between two paths on purpose, while CAD snapping errors and unit round-offs make them
+GAP_MM = 1.0
+MAX_GAP_WARNINGS = 20  # then one line counts the rest
 
 
 class _Drawn:
@@ -88,6 +92,11 @@ def build_program(
         if curve.layer not in labels:
             first_line[curve.layer] = curve.source.line
             labels[curve.layer] = label_or_none(curve.layer, file=drawing.file, line=curve.source.line)
+            typo = misspelt_weld(curve.layer) if labels[curve.layer] is None else None
+            if typo is not None:
+                warn(f"the layer reads as a WELD label with {typo!r} for 'WELD', so its curves are read as "
+                     "workpiece (rename it 'WELD" + curve.layer.strip()[len(typo):] + "' if it holds a weld path, "
+                     "or give a workpiece layer a name that is not a label)", curve.source.line, curve.layer)
         label = labels[curve.layer]
         length_mm = _checked(curve, drawing.file, lambda: float(curve.primitive.length))
         if label is not None or not isinstance(curve.primitive, _STRAIGHT):
@@ -127,6 +136,12 @@ def build_program(
         warn(f"{len(weld_points)} POINT entities on WELD layers are not paths: ignored", layer=weld_points[0])
 
     chains = _chains(drawn, join_tol_mm, drawing.file)
+    gaps = _gaps(chains, join_tol_mm, file)
+    for gap in gaps[:MAX_GAP_WARNINGS]:
+        warn(gap.text, gap.sources[0].line, gap.sources[0].layer)
+    if len(gaps) > MAX_GAP_WARNINGS:
+        warn(f"and {len(gaps) - MAX_GAP_WARNINGS} more gap(s) under {GAP_MM:g} mm between path ends that are not "
+             "joined")
     paths = []
     # the reader's flattening is the one asked for when it was made at this tolerance
     flattened = drawing.chord_tol_mm == chord_tol_mm
@@ -163,6 +178,8 @@ def build_program(
         workpiece=workpiece,
         skipped=dict(drawing.skipped),
         warnings=tuple(warnings),
+        gaps=tuple(gaps),
+        mm_per_unit=float(drawing.scale_to_mm),
     )
 
 
@@ -173,7 +190,8 @@ def _too_far(curve: DrawingCurve, extent_mm: float, file: str, limits: ReaderLim
     reach = "is not finite" if not np.isfinite(extent_mm) else f"reaches {extent_mm:.4g} mm from the origin"
     return InputError(f"the {curve.kind} {reach}, beyond the limit of {limits.max_coordinate_mm:g} mm", file=file,
                       line=curve.source.line, layer=curve.layer,
-                      hint="check the drawing's units and the entity; " + raise_hint("max_coordinate_mm", limits))
+                      hint="check the drawing's units, or delete a stray entity far from the part; "
+                           + raise_hint("max_coordinate_mm", limits))
 
 
 def _check_edges(edges: list, curves: list, file: str, limits: ReaderLimits) -> None:
@@ -317,6 +335,52 @@ def _chains(drawn: list[_Drawn], join_tol_mm: float, file: str) -> list[list[tup
         _orient(chain)
     chains.sort(key=lambda chain: min(item.index for item, _ in chain))
     return chains
+
+
+def _joining_tolerance(gap_mm: float) -> float:
+    """The smallest round --join-tol-mm (1, 2 or 5 times a power of ten) clearly above `gap_mm`."""
+    for exponent in range(-6, 4):
+        for mantissa in (1.0, 2.0, 5.0):
+            value = round(mantissa * 10.0 ** exponent, 6)
+            if value >= 1.05 * gap_mm:
+                return value
+    return GAP_MM
+
+
+def _gaps(chains: list[list[tuple[_Drawn, bool]]], join_tol_mm: float, file: str) -> list[PathGap]:
+    """Free path ends closer than GAP_MM to another free end (of another path, or the path's own other
+    end): not joined, as they are farther apart than the join tolerance."""
+    ends, owners = [], []  # (3,) mm; (path index, at its end, the entity there)
+    for number, chain in enumerate(chains):
+        (first, first_rev), (last, last_rev) = chain[0], chain[-1]
+        if first.node(first_rev) == last.node(not last_rev):
+            continue  # closed: no free end
+        ends.append(first.curve.primitive.end if first_rev else first.curve.primitive.start)
+        owners.append((number, False, first))
+        ends.append(last.curve.primitive.start if last_rev else last.curve.primitive.end)
+        owners.append((number, True, last))
+    if len(ends) < 2:
+        return []
+    points = np.asarray(ends, dtype=float)
+    pairs = cKDTree(points).query_pairs(GAP_MM, output_type="ndarray")
+    out = []
+    for i, j in sorted(map(tuple, pairs.tolist())):
+        distance = float(np.linalg.norm(points[i] - points[j]))
+        if not distance > join_tol_mm:
+            continue
+        (path_a, end_a, a), (path_b, end_b, b) = owners[i], owners[j]
+        joining = _joining_tolerance(distance)
+        advice = f"draw the ends onto each other, or join them with --join-tol-mm {joining:g}"
+        if path_a == path_b:
+            what = (f"the two ends of path {path_a + 1} (the {a.where()} and the {b.where()}) are {distance:.3g} mm "
+                    f"apart, more than the join tolerance {join_tol_mm:g} mm, so the path is not closed")
+        else:
+            what = (f"a gap of {distance:.3g} mm between the {'end' if end_a else 'start'} of path {path_a + 1} "
+                    f"(the {a.where()}) and the {'end' if end_b else 'start'} of path {path_b + 1} (the "
+                    f"{b.where()}): more than the join tolerance {join_tol_mm:g} mm, so they are two paths")
+        out.append(PathGap(round(distance, 6), (path_a, path_b), (a.curve.source, b.curve.source), join_tol_mm,
+                           joining, f"{what} ({advice})"))
+    return out
 
 
 def _refuse_duplicates(drawn: list[_Drawn], join_tol_mm: float, file: str) -> None:

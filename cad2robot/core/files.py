@@ -29,12 +29,36 @@ def file_mode() -> int:
     return 0o666 & ~mask
 
 
+def check_folder(folder, flag: str | None = None) -> None:
+    """OutputError when `folder` (made if missing) cannot be a folder: it, or a folder above it, is a file.
+    `flag` names the option that gave it (`-o`), for the message."""
+    folder = Path(folder) if str(folder) else Path(".")
+    for above in (folder, *folder.parents):
+        if above.exists():
+            if not above.is_dir():
+                named = "" if above == folder else f" (in the path of {folder})"
+                given = f"{flag} names the folder the programs go into" if flag else "the output goes into a folder"
+                raise OutputError(f"{above} is a file, not a folder{named}",
+                                  hint=f"{given}: give a folder, which is made if missing, or move the file away")
+            return
+
+
+def _check_outputs(outputs) -> None:
+    """Each output path names a file in a folder: plain messages before anything is written."""
+    for path in outputs:
+        path = Path(path)
+        if path.is_dir():
+            raise OutputError(f"{path} is a folder, not a file", hint="give the path of a file to write")
+        check_folder(path.parent)
+
+
 def write_atomically(outputs: Mapping[Path, Output]) -> list[Path]:
     """Write every output to a temporary file beside it, then rename them all into place.
 
     If any output fails (an OSError, or the writer function's own error), every temporary file is
     removed and nothing of this call is left on disk. Returns the paths written, in order.
     """
+    _check_outputs(outputs)
     temps: list[tuple[Path, Path]] = []
     try:
         for path, data in outputs.items():

@@ -63,6 +63,24 @@ def _finite(*values: float) -> bool:
     return math.isfinite(sum(values)) and max(values) < COORDINATE_LIMIT and min(values) > -COORDINATE_LIMIT
 
 
+FAR_HINT = ("a value this far out is an entity placed far from the part by mistake or a mix-up of units: delete "
+            "the stray entity or check the drawing's units; placed points must also lie within --max-coordinate-mm "
+            "(default 1e7 mm)")
+BROKEN_HINT = "a NaN or infinite number is a broken export: export the drawing again"
+
+
+def out_of_range(kind: str, values, codes=None) -> EntityError:
+    """The error for values `_finite` refused: the first bad one (with its group code when known) and the
+    likely cause; `kind` says what they are ("coordinate", "value")."""
+    values = [float(v) for v in values]
+    k = next(i for i, v in enumerate(values) if not (math.isfinite(v) and abs(v) < COORDINATE_LIMIT))
+    named = f"group {codes[k]} {kind}" if codes is not None else kind
+    if not math.isfinite(values[k]):
+        return EntityError(f"a {named} is {values[k]!r}, not a finite number", hint=BROKEN_HINT)
+    return EntityError(f"a {named} is {values[k]:g}, out of range (beyond +-{COORDINATE_LIMIT:.0e} drawing units)".replace("e+", "e"),
+                       hint=FAR_HINT)
+
+
 # ---- makers: (data, matrix, scale) -> Curve in WCS mm --------------------------------------
 
 def make_line(data, matrix, scale):
@@ -154,7 +172,7 @@ def _extrusion(d) -> np.ndarray | None:
 def parse_line(d):
     data = (_f(d, 10), _f(d, 20), _f(d, 30), _f(d, 11), _f(d, 21), _f(d, 31))
     if not _finite(*data):
-        raise EntityError("LINE has a non-finite or out-of-range coordinate")
+        raise out_of_range("coordinate", data, (10, 20, 30, 11, 21, 31))
     return data
 
 
@@ -171,7 +189,7 @@ def parse_arc(d, circle: bool):
         sweep = _TWO_PI if sweep_deg < 1e-9 else sweep_deg * _DEG
         a0 = start * _DEG
     if not _finite(cx, cy, cz, r):
-        raise EntityError("ARC/CIRCLE has a non-finite coordinate")
+        raise out_of_range("value", (cx, cy, cz, r), (10, 20, 30, 40))
     if not r > 0.0:
         raise EntityError(f"radius {r} is not positive", hint="fix or delete the degenerate arc")
     return (cx, cy, cz, r, a0, sweep, _extrusion(d))
@@ -184,7 +202,8 @@ def parse_ellipse(d):
     ratio = _f(d, 40, 1.0)
     t0, t1 = _f(d, 41, 0.0), _f(d, 42, _TWO_PI)
     if not _finite(*center, *major, *normal, ratio, t0, t1):
-        raise EntityError("ELLIPSE has a non-finite value")
+        raise out_of_range("value", (*center, *major, *normal, ratio, t0, t1),
+                           (10, 20, 30, 11, 21, 31, 210, 220, 230, 40, 41, 42))
     n_len = float(np.linalg.norm(normal))
     if n_len < 1e-12 or np.linalg.norm(major) < 1e-12 or not ratio > 0:
         raise EntityError("ELLIPSE is degenerate (zero axis or normal)", hint="fix or delete the ellipse")
@@ -280,7 +299,7 @@ def parse_lwpolyline(codes, values):
         raise EntityError("LWPOLYLINE vertex has an x (10) but no y (20)")
     vertices = [(number(x), number(y), elevation) for x, y in zip(xs, ys)]
     if not _finite(*(v for vertex in vertices for v in vertex), *bulges):
-        raise EntityError("LWPOLYLINE has a non-finite value")
+        raise out_of_range("vertex coordinate or bulge", [v for vertex in vertices for v in vertex] + list(bulges))
     ocs = ocs_matrix(ex, ey, ez) if have_extrusion else None
     return bulge_pieces(vertices, bulges, bool(flags & 1), ocs)
 
@@ -319,7 +338,7 @@ def parse_spline(codes, values):
             break
     all_values = [x for p in ctrl + fit for x in p] + knots + weights
     if not _finite(*all_values):
-        raise EntityError("SPLINE has a non-finite value")
+        raise out_of_range("control point, fit point, knot or weight", all_values)
     if ctrl:
         if not 1 <= degree <= 25:
             raise EntityError(f"SPLINE degree {degree} is not supported")
@@ -351,7 +370,7 @@ def parse_3dface(d):
     corners = np.array([[_f(d, 10 + k), _f(d, 20 + k), _f(d, 30 + k)] for k in range(3)])
     fourth = np.array([_f(d, 13, corners[2][0]), _f(d, 23, corners[2][1]), _f(d, 33, corners[2][2])])
     if not _finite(*corners.ravel(), *fourth):
-        raise EntityError("3DFACE has a non-finite coordinate")
+        raise out_of_range("coordinate", (*corners.ravel(), *fourth), (10, 20, 30, 11, 21, 31, 12, 22, 32, 13, 23, 33))
     triangles = [corners]
     if np.linalg.norm(fourth - corners[2]) > 1e-12:
         triangles.append(np.stack([corners[0], corners[2], fourth]))

@@ -253,7 +253,8 @@ class _Reader:
             except ValueError as error:
                 raise self.bad_value(i, zeros[k + 1], "BLOCK", error) from None
             if not ent._finite(*base):
-                raise self.error("BLOCK base point is not finite or out of range", i)
+                bad = ent.out_of_range("base point coordinate", base, (10, 20, 30))
+                raise self.error(f"BLOCK {bad}", i, hint=bad.hint)
             name = decode_escapes(d.get(2, d.get(3, "")))
             end = k + 1
             while end < k1 and names[end].strip() not in ("ENDBLK", "BLOCK"):
@@ -412,7 +413,8 @@ class _Reader:
         except ent.EntityError as error:
             raise self.error(f"POLYLINE: {error}", s, layer=self.layer(layer)) from None
         if not ent._finite(*(x for v in verts for x in v[:4]), elevation):
-            raise self.error("POLYLINE has a non-finite vertex", s, layer=self.layer(layer))
+            bad = ent.out_of_range("vertex coordinate or elevation", [x for v in verts for x in v[:4]] + [elevation])
+            raise self.error(f"POLYLINE: {bad}", s, hint=bad.hint, layer=self.layer(layer))
         if flags & 64:  # polyface mesh: location vertices, then face records
             locations = [v for v in verts if v[4] & 64]
             triangles = []
@@ -472,7 +474,7 @@ class _Reader:
         dx, dy = ent.number(d.get(44, 0)), ent.number(d.get(45, 0))
         ocs = ent._extrusion(d)
         if not ent._finite(*ins, sx, sy, sz, rotation, dx, dy):
-            raise ent.EntityError("INSERT has a non-finite or out-of-range value")
+            raise ent.out_of_range("value", (*ins, sx, sy, sz, rotation, dx, dy), (10, 20, 30, 41, 42, 43, 50, 44, 45))
         if max(abs(sx), abs(sy), abs(sz)) > 1e6:
             raise ent.EntityError(f"INSERT scale ({sx}, {sy}, {sz}) is beyond 1e6", hint="check the block scale")
         return ("INSERT", d.get(8, "0"), (d.get(5) or "").strip() or None, s, None,
@@ -648,7 +650,7 @@ def _simple_ellipse(reader, d, s, kind):
 def _simple_point(reader, d, s, kind):
     p = np.array([ent.number(d.get(10, 0)), ent.number(d.get(20, 0)), ent.number(d.get(30, 0))])
     if not ent._finite(*p):
-        raise ent.EntityError("POINT has a non-finite coordinate")
+        raise ent.out_of_range("coordinate", p, (10, 20, 30))
     return ("POINT", d.get(8, "0"), _handle(d), s, None, p)
 
 

@@ -1,0 +1,122 @@
+"""Diagnoses of a failed plan: the cause a failure's own check cannot see, said before or instead of its advice.
+
+A gap between two path ends, a drawing in other units than it was read in, and whether a restart can help.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from compiler.search import flange_poses, tcp_poses, turn_grid
+
+# failures no other configuration of the arm cures: the torch's pose along the seam is the drawing's,
+# whatever the arm does, and a link or fixture in the way stays in the way of every part of a split path
+_NOT_CURED_BY_RESTARTS = ("torch_clearance", "link_clearance", "torch_frame")
+
+# the unit mix-ups a drawing's size shows: inch read as mm (25.4), cm as mm (10), m as mm (1000), and back
+UNIT_FACTORS = (25.4, 10.0, 1000.0, 1.0 / 25.4, 0.1, 0.001)
+# mm per unit of the units a drawing can probably be in, with how a DXF's $INSUNITS says each
+_UNITS = {1.0: ("mm", "millimetres", 4), 10.0: ("cm", "centimetres", 5), 1000.0: ("m", "metres", 6),
+          25.4: ("inch", "inches", 1)}
+UNIT_SAMPLES = 600  # weld samples (spread over the whole drawing) the unit test solves IK on, at each factor
+
+
+def _sources(pm) -> list:
+    return [segment.source for segment in pm.path.segments]
+
+
+def gap_of(program, pm):
+    """The first gap (`importers.ir.PathGap`) at an end of path `pm`, or None."""
+    sources = _sources(pm)
+    return next((gap for gap in getattr(program, "gaps", ()) if any(s in sources for s in gap.sources)), None)
+
+
+def gap_note(gap) -> str:
+    """The gap as the first words of a failure it may cause."""
+    source = gap.sources[0]
+    where = f"{source.file}:{source.line}" if source.line is not None else source.file
+    return (f"{where}, layer {source.layer!r}: a gap of {gap.gap_mm:.3g} mm between path ends, beyond the join "
+            f"tolerance {gap.join_tol_mm:g} mm, is the likely cause (join them with --join-tol-mm "
+            f"{gap.joining_tol_mm:g}, or draw the ends onto each other); then")
+
+
+def name_gaps(failures, program, paths) -> list:
+    """Failures on a path with a gap at an end, the gap named first in their message."""
+    out = []
+    for failure in failures:
+        pm = paths[failure.path - 1] if failure.path is not None and 0 < failure.path <= len(paths) else None
+        gap = gap_of(program, pm) if pm is not None else None
+        out.append(failure if gap is None else replace(failure, message=f"{gap_note(gap)}: {failure.message}"))
+    return out
+
+
+def _reach_any(cell, p: np.ndarray, R: np.ndarray) -> np.ndarray:
+    """(N,) True where some branch at some turn of the torch's range reaches the TCP pose (p, R)."""
+    robot, settings = cell.robot, cell.settings
+    out = np.zeros(len(p), dtype=bool)
+    for phi in turn_grid(settings.turn_rad, settings.turn_step_rad):
+        q = robot.ik(flange_poses(tcp_poses(p, R, np.full(len(p), phi)), cell.wobj, cell.tool.tcp))
+        out |= ~np.isnan(q).any(axis=-1).all(axis=-1)
+    return out
+
+
+def restart_can_help(pm, failures, cell) -> bool:
+    """Whether splitting path `pm` with restarts can cure its failures: a restart changes the arm's
+    configuration between parts, so it helps only where every sample is reachable by some configuration
+    (docs/planner.md, "Restarts": configuration changes and joint-limit wraps along the path) and nothing
+    the torch or the arm meets is in the way."""
+    own = [f for f in failures if f.path == pm.index + 1]
+    if any(f.check in _NOT_CURED_BY_RESTARTS for f in own):
+        return False
+    return bool(_reach_any(cell, pm.samples.p, pm.samples.R).all())
+
+
+def unit_hint(program, paths, failures, cell) -> str | None:
+    """Which unit a drawing is probably in when its welds are out of reach as read, or None.
+
+    Decided so: a `reach` failure is in the plan; some weld samples (up to UNIT_SAMPLES spread over
+    the drawing) no configuration reaches as read; scaled about the work object's origin by one of
+    UNIT_FACTORS (orientations kept) every one of them is reached, and the scaled drawing is in a
+    unit a drawing is drawn in. A unitless drawing (read as mm) may be in any of them; a drawing whose
+    units are stated ($INSUNITS) is doubted only when its part, read so, is larger than the robot's
+    whole reach (twice the reach across): a smaller part out of reach is more likely placed wrong.
+    """
+    if not any(f.check == "reach" for f in failures):
+        return None
+    welds = [(pm.samples.p[pm.weld_mask], pm.samples.R[pm.weld_mask]) for pm in paths]
+    p = np.concatenate([w[0] for w in welds] or [np.zeros((0, 3))])
+    R = np.concatenate([w[1] for w in welds] or [np.zeros((0, 3, 3))])
+    if not len(p):
+        return None
+    pick = np.unique(np.linspace(0, len(p) - 1, min(len(p), UNIT_SAMPLES)).round().astype(int))
+    p, R = p[pick], R[pick]
+    if _reach_any(cell, p, R).all():
+        return None
+    unitless = program.units == "unitless"
+    read_mm = float(getattr(program, "mm_per_unit", 1.0))
+    size_m = float(np.linalg.norm(p.max(axis=0) - p.min(axis=0)))
+    for factor in UNIT_FACTORS:
+        probable = _UNITS.get(round(read_mm * factor, 6))
+        if probable is None:
+            continue
+        if not unitless and not (factor < 1.0 and size_m > 2.0 * cell.robot.reach_m):
+            continue
+        if not _reach_any(cell, p * factor, R).all():
+            continue
+        return _unit_advice(program, probable, factor, unitless)
+    return None
+
+
+def _unit_advice(program, probable, factor, unitless) -> str:
+    name, plural, insunits = probable
+    scale = f"{factor:g} times" if factor > 1.0 else f"1/{1.0 / factor:g} of"
+    dxf = program.source_file.lower().endswith(".dxf")
+    if unitless:
+        read = "the drawing has no units and was read as millimetres"
+    else:
+        read = f"the drawing says it is in {program.units}" + (" ($INSUNITS)" if dxf else "")
+    state = (f"give --units {name} and set $INSUNITS to {insunits} ({plural}) in the drawing" if dxf
+             else f"give --units {name}" if unitless else f"export the file again in {plural}")
+    return f"{read}, but at {scale} that size every weld is in reach: it is probably in {plural} ({state})"
