@@ -20,17 +20,8 @@ UNIT_FACTORS = (25.4, 10.0, 1000.0, 1.0 / 25.4, 0.1, 0.001)
 # mm per unit of the units a drawing can probably be in, with how a DXF's $INSUNITS says each
 _UNITS = {1.0: ("mm", "millimetres", 4), 10.0: ("cm", "centimetres", 5), 1000.0: ("m", "metres", 6),
           25.4: ("inch", "inches", 1)}
+RESTART_SAMPLES = 2000  # samples of a failing path solved at every turn to see that some configuration reaches
 UNIT_SAMPLES = 600  # weld samples (spread over the whole drawing) the unit test solves IK on, at each factor
-
-
-def _sources(pm) -> list:
-    return [segment.source for segment in pm.path.segments]
-
-
-def gap_of(program, pm):
-    """The first gap (`importers.ir.PathGap`) at an end of path `pm`, or None."""
-    sources = _sources(pm)
-    return next((gap for gap in getattr(program, "gaps", ()) if any(s in sources for s in gap.sources)), None)
 
 
 def gap_note(gap) -> str:
@@ -43,12 +34,29 @@ def gap_note(gap) -> str:
 
 
 def name_gaps(failures, program, paths) -> list:
-    """Failures on a path with a gap at an end, the gap named first in their message."""
+    """Failures on a path with a gap at an end (`WeldProgram.gaps`), the gap named first in their message.
+
+    A path is matched to a gap by the entities at its ends (their `Source`), so the paths of a weld
+    split by restarts keep the gap of the drawn path."""
+    at_entity = {}
+    for gap in getattr(program, "gaps", ()):
+        for source in gap.sources:
+            at_entity.setdefault(source, gap)
+    if not at_entity:
+        return list(failures)
+    notes: dict[int, str | None] = {}
     out = []
     for failure in failures:
-        pm = paths[failure.path - 1] if failure.path is not None and 0 < failure.path <= len(paths) else None
-        gap = gap_of(program, pm) if pm is not None else None
-        out.append(failure if gap is None else replace(failure, message=f"{gap_note(gap)}: {failure.message}"))
+        number = failure.path
+        if number is None or not 0 < number <= len(paths):
+            out.append(failure)
+            continue
+        if number not in notes:
+            segments = paths[number - 1].path.segments
+            gap = next((at_entity[s.source] for s in (segments[0], segments[-1]) if s.source in at_entity), None)
+            notes[number] = None if gap is None else gap_note(gap)
+        note = notes[number]
+        out.append(failure if note is None else replace(failure, message=f"{note}: {failure.message}"))
     return out
 
 
@@ -70,7 +78,10 @@ def restart_can_help(pm, failures, cell) -> bool:
     own = [f for f in failures if f.path == pm.index + 1]
     if any(f.check in _NOT_CURED_BY_RESTARTS for f in own):
         return False
-    return bool(_reach_any(cell, pm.samples.p, pm.samples.R).all())
+    n = len(pm.samples.p)
+    # samples are at most 1 mm apart: every few mm is enough to tell a stretch out of reach
+    pick = np.unique(np.linspace(0, n - 1, min(n, RESTART_SAMPLES)).round().astype(int))
+    return bool(_reach_any(cell, pm.samples.p[pick], pm.samples.R[pick]).all())
 
 
 def unit_hint(program, paths, failures, cell) -> str | None:
