@@ -55,7 +55,8 @@ def write(tmp_path, name, entities, insunits=4):
 def sloped_approach(gap_mm):
     """The book's weld with an approach coming down at 45 deg that stops `gap_mm` short of the weld's start."""
     return (plate() + LINE((20.0, 100.0, 40.0), (50.0 - gap_mm, 100.0, 10.0), APPROACH)
-            + LINE((50.0, 100.0, 10.0), (250.0, 100.0, 10.0), WELD) + LINE((250.0, 100.0, 10.0), (250.0, 100.0, 60.0), ESCAPE))
+            + LINE((50.0, 100.0, 10.0), (250.0, 100.0, 10.0), WELD)
+            + LINE((250.0, 100.0, 10.0), (250.0, 100.0, 60.0), ESCAPE))
 
 
 @pytest.mark.parametrize("gap_mm, joining", [(0.05, 0.1), (0.011, 0.02), (0.3, 0.5), (0.9, 1.0)])
@@ -155,8 +156,8 @@ def book(scale, shift=(0.0, 0.0, 0.0)):
     def p(x, y, z):
         return tuple(scale * (v + d) for v, d in zip((x, y, z), shift))
 
-    return (plate(scale, shift) + LINE(p(50, 100, 60), p(50, 100, 10), APPROACH) + LINE(p(50, 100, 10), p(250, 100, 10), WELD)
-            + LINE(p(250, 100, 10), p(250, 100, 60), ESCAPE))
+    return (plate(scale, shift) + LINE(p(50, 100, 60), p(50, 100, 10), APPROACH)
+            + LINE(p(50, 100, 10), p(250, 100, 10), WELD) + LINE(p(250, 100, 10), p(250, 100, 60), ESCAPE))
 
 
 def test_a_millimetre_drawing_that_says_inches_is_said_to_be_in_millimetres(tmp_path):

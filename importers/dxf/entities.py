@@ -73,12 +73,12 @@ def out_of_range(kind: str, values, codes=None) -> EntityError:
     """The error for values `_finite` refused: the first bad one (with its group code when known) and the
     likely cause; `kind` says what they are ("coordinate", "value")."""
     values = [float(v) for v in values]
-    k = next(i for i, v in enumerate(values) if not (math.isfinite(v) and abs(v) < COORDINATE_LIMIT))
+    k = next((i for i, v in enumerate(values) if not (math.isfinite(v) and abs(v) < COORDINATE_LIMIT)), 0)
     named = f"group {codes[k]} {kind}" if codes is not None else kind
     if not math.isfinite(values[k]):
         return EntityError(f"a {named} is {values[k]!r}, not a finite number", hint=BROKEN_HINT)
-    return EntityError(f"a {named} is {values[k]:g}, out of range (beyond +-{COORDINATE_LIMIT:.0e} drawing units)".replace("e+", "e"),
-                       hint=FAR_HINT)
+    text = f"a {named} is {values[k]:g}, out of range (beyond +-{COORDINATE_LIMIT:.0e} drawing units)"
+    return EntityError(text.replace("e+", "e"), hint=FAR_HINT)
 
 
 # ---- makers: (data, matrix, scale) -> Curve in WCS mm --------------------------------------

@@ -254,7 +254,7 @@ class _Reader:
                 raise self.bad_value(i, zeros[k + 1], "BLOCK", error) from None
             if not ent._finite(*base):
                 bad = ent.out_of_range("base point coordinate", base, (10, 20, 30))
-                raise self.error(f"BLOCK {bad}", i, hint=bad.hint)
+                raise self.error(f"BLOCK: {bad}", i, hint=bad.hint)
             name = decode_escapes(d.get(2, d.get(3, "")))
             end = k + 1
             while end < k1 and names[end].strip() not in ("ENDBLK", "BLOCK"):
