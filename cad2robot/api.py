@@ -363,11 +363,13 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
 
     from cad2robot.cache import Cache
     from cad2robot.core.errors import WarningRecord
+    from cad2robot.core.files import check_folder
 
     emitting = _one_record(EmitOptions, emitting, target=target, simulate=simulate, force_target=force_target,
                            name=name, main=main)
     compiling = _one_record(CompileOptions, compiling, out_dir=out_dir, report=report, trajectory=trajectory,
                             preview=preview, progress=progress, warn=warn, cache=cache)
+    check_folder(compiling.out_dir, "-o")  # before planning: a file in the way is known at once
     if cell is None:
         cell = load_cell(robot, cell_file)
     reading = _reading(path, cell, reading, reader_options)
