@@ -15,6 +15,7 @@ import numpy as np
 
 from compiler.cell import load_cell
 from compiler.planner import plan
+from compiler.timer import STAGES
 from cad2robot.core.curves import Line
 from importers.ir import Path, Segment, SegmentKind, Source, WeldLabel, WeldProgram, Workpiece
 
@@ -101,7 +102,7 @@ def main() -> None:
 
 def run(args, cell) -> None:
     robot = cell.robot
-    stages = ("ik", "margins", "toppra", "paths", "search", "checks", "transits", "motions", "trajectory", "report")
+    stages = STAGES  # the planner's timer (compiler/timer.py): planned.timings
     print("shares of the median run: ik, margins, toppra wherever they run; paths = sampling and torch frames, "
           "search = configuration DP, checks = per-sample checks (collision included) and air slow-down, transits = "
           "collision routing of joint moves, motions = targets and q(s) "
@@ -116,18 +117,18 @@ def run(args, cell) -> None:
             t0, c0 = time.perf_counter(), time.process_time()
             planned = plan(program, cell)
             # CPU seconds as well: less disturbed than wall time when the machine is shared
-            runs.append((time.perf_counter() - t0, time.process_time() - c0, planned.stats))
+            runs.append((time.perf_counter() - t0, time.process_time() - c0, planned.timings))
         runs.sort(key=lambda r: r[0])
-        median, _, stats = runs[len(runs) // 2]
+        median, _, timings = runs[len(runs) // 2]
         cpu = statistics.median(r[1] for r in runs)
         per = median / seams * 1e3
         base = base or per
-        shares = [100 * stats[f"{name}_s"] / stats["total_s"] for name in stages]
+        shares = [100 * timings.of(name) / timings.total_s for name in stages]
         print(f"{seams:>6} {median:>9.2f} {cpu:>6.2f} {per:>10.2f} "
               + " ".join(f"{v:>{max(len(name) + 2, 6)}.1f}" for name, v in zip(stages, shares))
               + f" {100 - sum(shares):>6.1f} {planned.report.cycle_time_s:>8.1f}"
-              f"   (per-seam ratio to the first row {per / base:.2f}; {stats['samples']} samples, "
-              f"{stats['checks_s'] / max(stats['samples'], 1) * 1e6:.1f} us of checks per sample)")
+              f"   (per-seam ratio to the first row {per / base:.2f}; {timings.samples} samples, "
+              f"{timings.of('checks') / max(timings.samples, 1) * 1e6:.1f} us of checks per sample)")
 
 if __name__ == "__main__":
     main()

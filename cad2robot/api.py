@@ -115,7 +115,7 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
     program's name (module, routine, file), held to the target's rules; `main` adds a RAPID `main`
     that calls it. Raises `EmitError` (a controller limit; exit 2 for a zone or an option the target
     cannot take) or `CellError` (unknown target, or one for another controller without `force_target`).
-    A failed plan's partial plan (`PlanningError.partial`) is refused with `PlanningError`.
+    A failed plan (`PlanningError.failed`, also read as `.partial`) is refused with `PlanningError`.
     """
     from compiler.errors import PlanningError
     from postprocessors.errors import EmitError

@@ -7,7 +7,7 @@ and where the nozzle may touch the work.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,8 +31,24 @@ class Body:
     p0: np.ndarray  # (3,)
     p1: np.ndarray  # (3,)
     radius: float
-    torch: bool
+    kind: "BodyKind"  # what it is (the torch, the arm's links ...): the clearance it counts in
     exempt: bool = False  # the nozzle's tip and the wire: may touch the work near the seam
+
+
+@dataclass(frozen=True, eq=False)
+class BodyKind:
+    """A kind of body a clearance constraint measures (`ClearanceConstraint.body_kind`): its capsules,
+    made from the cell, and the kinds they are measured against besides the workpiece and the fixtures.
+
+    The collision scene holds the bodies of every kind the constraint table measures; each kind's
+    clearance is the smallest over its moving bodies against the world and over its `pairs_with`
+    pairs (the pair counted to this kind). A new kind is a new `BodyKind` and its clearance constraint.
+    """
+
+    label: str  # in words, for messages ("torch", "arm links")
+    bodies: Callable[[object], list["Body"]]  # cell -> the capsules of this kind (each with `kind` this kind)
+    place: int = 0  # the kinds' bodies in the scene in this order (the arm first, then what it carries)
+    pairs_with: tuple["BodyKind", ...] = ()  # the kinds its bodies are measured against (self pairs)
 
 
 FALLBACK_TORCH_RADIUS_M = 0.025  # a cell without [[torch_body]]: one thick capsule from the flange to the TCP
@@ -64,21 +80,27 @@ def torch_bodies(cell) -> list[Body]:
     for body in reversed(chain[:-1]):
         length = float(np.linalg.norm(body.end_m - body.start_m))
         if exempt_left <= 0:
-            tail.append(Body(f"torch {body.name}", FLANGE, body.start_m, body.end_m, body.radius_m, True))
+            tail.append(Body(f"torch {body.name}", FLANGE, body.start_m, body.end_m, body.radius_m, TORCH))
         elif length <= exempt_left:
-            tail.append(Body(f"torch {body.name}", FLANGE, body.start_m, body.end_m, body.radius_m, True, exempt=True))
+            tail.append(Body(f"torch {body.name}", FLANGE, body.start_m, body.end_m, body.radius_m, TORCH, exempt=True))
         else:
             cut = body.end_m + (body.start_m - body.end_m) * (exempt_left / length)
-            tail.append(Body(f"torch {body.name} tip", FLANGE, cut, body.end_m, body.radius_m, True, exempt=True))
-            tail.append(Body(f"torch {body.name}", FLANGE, body.start_m, cut, body.radius_m, True))
+            tail.append(Body(f"torch {body.name} tip", FLANGE, cut, body.end_m, body.radius_m, TORCH, exempt=True))
+            tail.append(Body(f"torch {body.name}", FLANGE, body.start_m, cut, body.radius_m, TORCH))
         exempt_left -= length
     out.extend(reversed(tail))
-    out.append(Body(f"torch {wire.name}", FLANGE, wire.start_m, wire.end_m, wire.radius_m, True, exempt=True))
+    out.append(Body(f"torch {wire.name}", FLANGE, wire.start_m, wire.end_m, wire.radius_m, TORCH, exempt=True))
     return out
 
 
 def link_bodies(robot) -> list[Body]:
-    return [Body(s.name, s.link, s.p0, s.p1, s.radius, False) for s in robot_solids(robot)]
+    return [Body(s.name, s.link, s.p0, s.p1, s.radius, LINKS) for s in robot_solids(robot)]
+
+
+# the torch the cell mounts, and the arm's own links (measured against the torch as well: the arm
+# that swings into its own torch is a collision the world query cannot see)
+TORCH = BodyKind("torch", torch_bodies, place=1)
+LINKS = BodyKind("arm links", lambda cell: link_bodies(cell.robot), place=0, pairs_with=(TORCH,))
 
 
 def place(robot, bodies, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -121,49 +143,83 @@ def _adjacent_pairs(key, robot, bodies) -> frozenset:
 # The arm's own links are kept apart by its joint limits (the maker's design), and the link capsules
 # of robots.toml are estimates too coarse to tell a real touch from a false alarm between two of
 # them; what the cell adds, the torch, is checked against every link.
-def self_pairs(robot, bodies: list[Body]) -> np.ndarray:
-    """Body pairs (P, 2) the check tests: the torch against every link, minus the pairs in contact in
-    nearly every pose (the flange and wrist the torch is mounted on: the capsules overlap by
-    construction), as a robot setup tool lists them. Not the base: its capsule's dome stands far above
-    the real flat-topped foot. The torch's exempt tip only meets the work."""
+def self_pairs(robot, bodies: list[Body], kinds: tuple[BodyKind, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """Body pairs (P, 2) the check tests and the kind (P,) (index into `kinds`) each counts to: a kind's
+    bodies against those of its `pairs_with` kinds (the torch against every link), minus the pairs in
+    contact in nearly every pose (the flange and wrist the torch is mounted on: the capsules overlap
+    by construction), as a robot setup tool lists them. Not the base: its capsule's dome stands far
+    above the real flat-topped foot. The torch's exempt tip only meets the work."""
     key = (robot.name, robot.joint_limits.tobytes(),
            tuple((b.name, b.frame, tuple(b.p0), tuple(b.p1), b.radius) for b in bodies))
     adjacent = _adjacent_pairs(key, robot, tuple(bodies))
-    pairs = []
+    pairs, owners = [], []
     for i in range(len(bodies)):
         for j in range(i + 1, len(bodies)):
             a, b = bodies[i], bodies[j]
-            if (i, j) in adjacent or a.exempt or b.exempt or (a.torch and b.torch) or 0 in (a.frame, b.frame):
+            if (i, j) in adjacent or a.exempt or b.exempt or a.kind is b.kind or 0 in (a.frame, b.frame):
                 continue
-            if a.torch != b.torch:
+            owner = a.kind if b.kind in a.kind.pairs_with else b.kind if a.kind in b.kind.pairs_with else None
+            if owner is not None:
                 pairs.append((i, j))
-    return np.array(pairs, dtype=np.int64).reshape(-1, 2)
+                owners.append(kinds.index(owner))
+    return np.array(pairs, dtype=np.int64).reshape(-1, 2), np.array(owners, dtype=np.int64)
 
 
 @dataclass(frozen=True, eq=False)
 class CollisionScene:
-    """The bodies, the pairs and the world of one plan."""
+    """The bodies, the pairs and the world of one plan, and the clearance each body kind must keep."""
 
     robot: object
     bodies: tuple[Body, ...]
     radius: np.ndarray  # (B,)
-    torch: np.ndarray  # (B,) bool
     exempt: np.ndarray  # (B,) bool
     pairs: np.ndarray  # (P, 2) self-collision pairs
     world: Obstacles | None  # workpiece and fixtures (None: nothing around the robot)
     names: tuple[str, ...]  # obstacle names
     moving: np.ndarray  # (B,) bool: not the base (which never moves: where it stands is the cell's layout)
+    kinds: tuple[BodyKind, ...]  # the body kinds the table's clearance constraints measure, in scene order
+    kind_of: np.ndarray  # (B,) each body's kind, index into kinds
+    pair_kind: np.ndarray  # (P,) the kind each self pair counts to
+    checks: tuple  # per kind: its clearance constraint bound to the cell's threshold (compiler.constraints.Bound)
     cutoff: float = CUTOFF_M  # m: clearances beyond it are reported as it
+
+    @property
+    def thresholds(self) -> tuple[float, ...]:
+        """m, per kind: the clearance its constraint asks."""
+        return tuple(check.si for check in self.checks)
+
+    @property
+    def in_table_order(self) -> tuple[int, ...]:
+        """The kinds (indices) in the order of their constraints in the table (failures are said in it)."""
+        return tuple(sorted(range(len(self.kinds)), key=lambda k: (self.checks[k].constraint.order, self.checks[k].name)))
 
     def place(self, q: np.ndarray):
         return place(self.robot, self.bodies, q)
 
+    @property
+    def sequence_threshold(self) -> float:
+        """m: clearances the sequence query measures exactly (the largest clearance threshold); above it
+        a value may be a lower bound."""
+        return max(self.thresholds)
 
-def build_scene(cell, program) -> CollisionScene | None:
-    """The collision scene of a plan, or None when the cell turns collision checking off."""
+
+def build_scene(cell, program, checks=None) -> CollisionScene | None:
+    """The collision scene of a plan, or None when the cell turns collision checking off.
+
+    Its bodies are those of the body kinds the clearance constraints of `checks` measure (a
+    `compiler.constraints.ConstraintSet`; default: the table bound to the cell's thresholds)."""
     if not cell.collision.enabled:
         return None
-    bodies = link_bodies(cell.robot) + torch_bodies(cell)
+    from compiler import constraints
+
+    clearance_checks = (checks or constraints.bind(cell.settings)).clearances
+    if not clearance_checks:
+        return None
+    kinds = tuple(sorted((b.constraint.body_kind for b in clearance_checks), key=lambda kind: kind.place))
+    if len(set(kinds)) != len(kinds):
+        raise RuntimeError("two clearance constraints measure one body kind")
+    check_of = {b.constraint.body_kind: b for b in clearance_checks}
+    bodies = [body for kind in kinds for body in kind.bodies(cell)]
     obstacles = []
     faces = np.asarray(program.workpiece.faces_m, dtype=float).reshape(-1, 3, 3)
     layers = program.workpiece.face_layers or ("workpiece",) * len(faces)
@@ -182,14 +238,15 @@ def build_scene(cell, program) -> CollisionScene | None:
         else:
             obstacles.append(MeshObstacle(f"fixture {fixture.name}", fixture.triangles_m))
     # exact well past the largest threshold, so a failure's value is the true one
-    thresholds = [cell.settings.threshold(name) for name in ("torch_clearance", "link_clearance")]
+    thresholds = tuple(check_of[kind].si for kind in kinds)
     cutoff = max(CUTOFF_M, 2.0 * max(thresholds))
     world = Obstacles(obstacles, cutoff=cutoff) if obstacles else None
+    pairs, pair_kind = self_pairs(cell.robot, bodies, kinds)
     return CollisionScene(cell.robot, tuple(bodies), np.array([b.radius for b in bodies]),
-                          np.array([b.torch for b in bodies]), np.array([b.exempt for b in bodies]),
-                          self_pairs(cell.robot, bodies), world,
-                          tuple(o.name for o in obstacles),
-                          np.array([b.frame != 0 for b in bodies]), cutoff)
+                          np.array([b.exempt for b in bodies]), pairs, world, tuple(o.name for o in obstacles),
+                          np.array([b.frame != 0 for b in bodies]), kinds,
+                          np.array([kinds.index(b.kind) for b in bodies], dtype=np.int64), pair_kind,
+                          tuple(check_of[kind] for kind in kinds), cutoff)
 
 
 class PairNames(Sequence):
@@ -223,23 +280,31 @@ class PairNames(Sequence):
 
 @dataclass(frozen=True, eq=False)
 class Clearances:
-    """Per sample: the torch's and the links' smallest clearance (m, negative = penetration) and the pair."""
+    """Per sample and body kind of the scene: the kind's smallest clearance (m, negative = penetration)
+    against the workpiece, the fixtures and its self pairs, and the pair ("torch neck / layer WEB")."""
 
-    torch: np.ndarray  # (N,) torch bodies vs workpiece and fixtures
-    torch_pair: PairNames  # (N,) "torch neck / layer WEB"
-    links: np.ndarray  # (N,) links vs workpiece and fixtures, and every self-collision pair
-    links_pair: PairNames
+    kinds: tuple[BodyKind, ...]
+    values: tuple[np.ndarray, ...]  # per kind (N,)
+    pairs: tuple[PairNames, ...]  # per kind (N,)
+    thresholds: tuple[float, ...]  # m, per kind: the clearance its constraint asks
 
-    def margin(self, settings) -> np.ndarray:
-        """(N,) m: the smaller of the two clearances less its threshold (`torch_clearance_mm`,
-        `link_clearance_mm`); < 0 where a body is too close."""
-        return np.minimum(self.torch - settings.threshold("torch_clearance"),
-                          self.links - settings.threshold("link_clearance"))
+    def of(self, kind: BodyKind) -> np.ndarray:
+        return self.values[self.kinds.index(kind)]
+
+    def pairs_of(self, kind: BodyKind) -> PairNames:
+        return self.pairs[self.kinds.index(kind)]
+
+    def margin(self) -> np.ndarray:
+        """(N,) m: the smallest of the kinds' clearances less its threshold; < 0 where a body is too close."""
+        out = self.values[0] - self.thresholds[0]
+        for value, threshold in zip(self.values[1:], self.thresholds[1:]):
+            out = np.minimum(out, value - threshold)
+        return out
 
     def part(self, start: int, stop: int) -> "Clearances":
         """The samples start..stop-1 (one path of a batch measured together)."""
-        return Clearances(self.torch[start:stop], self.torch_pair[start:stop], self.links[start:stop],
-                          self.links_pair[start:stop])
+        return Clearances(self.kinds, tuple(v[start:stop] for v in self.values),
+                          tuple(p[start:stop] for p in self.pairs), self.thresholds)
 
 
 def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.ndarray | None = None,
@@ -302,18 +367,21 @@ def clearances(scene: CollisionScene, q: np.ndarray, near_seam: np.ndarray, sequ
         k = np.argmin(part, axis=1)
         return part[rows, k], k, which[rows, k]
 
-    torch, torch_body, torch_other = nearest(scene.torch)
-    links, links_body, links_other = nearest(~scene.torch & scene.moving)
-    if len(scene.pairs):
-        i, j = scene.pairs[:, 0], scene.pairs[:, 1]
-        self_d = body_pairs_clearance(a, b, scene.radius, i, j)
-        k = np.argmin(self_d, axis=1)
-        closest = self_d[rows, k]
-        closer = closest < links
-        if closer.any():
-            links = np.where(closer, closest, links)
-            links_body = np.where(closer, i[k], links_body)
-            links_other = np.where(closer, -j[k] - 2, links_other)
     body_names = [x.name for x in scene.bodies]
-    return Clearances(np.minimum(torch, scene.cutoff), PairNames(torch_body, torch_other, body_names, scene.names),
-                      np.minimum(links, scene.cutoff), PairNames(links_body, links_other, body_names, scene.names))
+    values, pairs = [], []
+    for index in range(len(scene.kinds)):
+        value, body, other = nearest((scene.kind_of == index) & scene.moving)
+        own = scene.pair_kind == index
+        if own.any():
+            i, j = scene.pairs[own, 0], scene.pairs[own, 1]
+            self_d = body_pairs_clearance(a, b, scene.radius, i, j)
+            k = np.argmin(self_d, axis=1)
+            closest = self_d[rows, k]
+            closer = closest < value
+            if closer.any():
+                value = np.where(closer, closest, value)
+                body = np.where(closer, i[k], body)
+                other = np.where(closer, -j[k] - 2, other)
+        values.append(np.minimum(value, scene.cutoff))
+        pairs.append(PairNames(body, other, body_names, scene.names))
+    return Clearances(scene.kinds, tuple(values), tuple(pairs), scene.thresholds)

@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -42,24 +41,11 @@ def home_pose(robot, cell) -> np.ndarray:
     return np.linalg.inv(cell.wobj) @ robot.fk(cell.home_q) @ cell.tool.tcp
 
 
-def joint_move_ends(cell, paths, solutions) -> list[tuple[Target, Target, str, int | None]]:
-    """The planner-made joint moves in order: (start, end, what, path number): home to the first path,
-    each path's end to the next one's start, the last end to home."""
-    home = Target(home_pose(cell.robot, cell), np.asarray(cell.home_q, dtype=float))
-    out, before, what = [], home, "from home"
-    for pm, solution in zip(paths, solutions):
-        start = Target(solution.poses[0], solution.q[0])
-        out.append((before, start, f"{what} to path {pm.index + 1}", pm.index + 1))
-        before, what = Target(solution.poses[-1], solution.q[-1]), f"from path {pm.index + 1}"
-    out.append((before, home, f"{what} to home", None))
-    return out
-
-
-def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None) -> tuple[list[Motion], list[Block]]:
+def build_motions(cell, paths, solutions, timer, transits=None, notes=None) -> tuple[list[Motion], list[Block]]:
     """Every motion in program order (home, then per path its transit and pieces, then home) and the
     timing blocks between stops. `transits` (compiler.transits) give the via targets of each joint move;
     `notes` (path index -> text: the part of a weld split by restarts, compiler.restarts) go into the
-    comment of the path's first weld motion."""
+    comment of the path's first weld motion. `timer` (compiler.timer.StageTimer) gets TOPP-RA's seconds."""
     robot, settings = cell.robot, cell.settings
     motions: list[Motion] = []
     blocks: list[Block] = []
@@ -71,9 +57,8 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
     q_prev = home.q
 
     def leg(q_from, q_to, motion_id):
-        t0 = time.perf_counter()
-        move = toppra_move(np.stack([q_from, q_to]), vlim, alim)
-        stats["toppra_s"] += time.perf_counter() - t0
+        with timer.measure("toppra"):
+            move = toppra_move(np.stack([q_from, q_to]), vlim, alim)
         if not math.isfinite(move.duration):
             raise PlanningError("toppra found no timing for a joint move (report this as a bug)")
         blocks.append(Block("joint", move.duration, move=move, motion_id=motion_id))
@@ -123,9 +108,8 @@ def build_motions(cell, paths, solutions, stats: dict, transits=None, notes=None
                     run = []
                 motions.append(Motion(MotionKind.LINEAR, pc.role, target(g0 + len(pc.s) - 1), speed, 0.0,
                                       pc.arc_on, **common))
-                t0 = time.perf_counter()
-                move = toppra_move(q[g0 : g0 + len(pc.s)], robot.velocity_limits, robot.acceleration_limits)
-                stats["toppra_s"] += time.perf_counter() - t0
+                with timer.measure("toppra"):
+                    move = toppra_move(q[g0 : g0 + len(pc.s)], robot.velocity_limits, robot.acceleration_limits)
                 blocks.append(Block("reorient", move.duration, move=move, motion_id=len(motions) - 1, path_index=pi))
                 continue
             n = len(pc.s)

@@ -1,44 +1,41 @@
 """The planner: weld program IR -> path models -> configurations -> motions -> timed trajectory.
 
-`plan(program, cell)` only coordinates the stages (compiler.path, compiler.search, compiler.motions,
-compiler.trajectory, compiler.report); it returns a `PlannedProgram` or raises `PlanningError` listing
-every failure of the constraint table (compiler/constraints/). A failed plan keeps what was planned up to
-where it stopped (`PlanningError.partial`, docs/planner.md "A failed plan"), for report.json, traj.csv and
-the preview; nothing can be emitted from it.
+`plan(program, cell)` coordinates the stages (compiler.path, compiler.search, compiler.restarts,
+compiler.transits, compiler.motions, compiler.trajectory, compiler.report) over the constraint table
+bound to the cell's thresholds; it returns a `PlannedProgram` or raises `PlanningError` listing every
+failure, with the `FailedPlan` of what was planned up to where it stopped (docs/planner.md "A failed
+plan"), made by the same steps, for report.json, traj.csv and the preview; nothing can be emitted from it.
 """
 
 from __future__ import annotations
 
-import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from compiler import constraints
-from compiler.bodies import build_scene, clearances, near_seam
+from compiler.bodies import build_scene, clearances
+from compiler.constraints import ConstraintSet
 from compiler.errors import PlanningError
-from compiler.motions import build_motions, joint_move_ends
+from compiler.motions import build_motions
 from compiler.path import build_path
-from compiler.program import Cell, PlannedProgram
+from compiler.program import Cell, FailedPlan, PlannedProgram
 from compiler.records import PlanReport, RestartReport
 from compiler.report import build_report
 from compiler.restarts import MAX_PARTS, can_split, split_where_needed
-from compiler.search import SCORE_CAP, Solution, candidates, choose_configurations, solve_branch
+from compiler.search import choose_configurations
+from compiler.timer import StageTimer
 from compiler.trajectory import check_trajectory, sample_trajectory
-from compiler.transits import joint_line, plan_transits
+from compiler.transits import joint_line, joint_move_ends, plan_transits
 from importers.errors import InputError
 from importers.ir import WeldProgram
-
-STAGES = ("ik_s", "margins_s", "toppra_s", "paths_s", "search_s", "checks_s", "transits_s", "motions_s", "trajectory_s",
-          "report_s")
 
 
 def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     """Plan every path of `program` for the robot of `cell`; fail closed with every failure listed."""
-    robot, settings = cell.robot, cell.settings
-    # seconds by stage (ik, margins and toppra wherever they run; the other stages without them)
-    stats = dict.fromkeys(STAGES, 0.0)
-    t_start = time.perf_counter()
+    settings = cell.settings
+    timer = StageTimer()
+    checks = constraints.bind(settings)
     if not program.paths:
         # bad input, not a failed check: nothing to plan (exit 2)
         raise InputError("the drawing has no weld path: no curve lies on a layer named as a WELD label",
@@ -47,55 +44,91 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
                               "the layers read)")
     # which side of open faces the torch works from, when nothing else says: the robot's
     side_hint = (np.linalg.inv(cell.wobj) @ np.array([0.0, 0.0, 0.0, 1.0]))[:3]
-    t0 = time.perf_counter()
-    paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
-    stats["paths_s"] += time.perf_counter() - t0
-    stats["samples"] = sum(len(pm.samples.s) for pm in paths)
-    scene = build_scene(cell, program)
-    solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
+    with timer.measure("paths"):
+        paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+    timer.count_samples(sum(len(pm.samples.s) for pm in paths))
+    scene = build_scene(cell, program, checks)
+    found = choose_configurations(paths, cell, progress=progress, timer=timer, scene=scene, checks=checks,
+                                  show_failed=True)
     restarts: tuple[RestartReport, ...] = ()
     notes: dict[int, str] = {}
-    if failures and settings.allow_restarts:
-        split = split_where_needed(program, paths, solutions, failures, cell, scene, stats, side_hint)
+    if found.failures and settings.allow_restarts:
+        split = split_where_needed(program, paths, found, cell, scene, timer, side_hint, checks)
         if split is not None:
             program, restarts, notes = split
-            t0 = time.perf_counter()
-            paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
-            stats["paths_s"] += time.perf_counter() - t0
-            solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
+            with timer.measure("paths"):
+                paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+            found = choose_configurations(paths, cell, progress=progress, timer=timer, scene=scene, checks=checks,
+                                          show_failed=True)
     if progress is not None:
         progress(len(paths), len(paths), "timing")
-    if failures:
+    so_far = SoFar(cell, program, checks, scene, tuple(paths), found.shown, timer, restarts)
+    if found.failures:
         splittable = any(solution is None and not pm.failures and can_split(pm.path)
-                         for pm, solution in zip(paths, solutions))
-        raise _failed(cell, program, paths, solutions, failures, scene, stats, "configuration search",
-                      restarts=restarts, splittable=splittable, tried=settings.allow_restarts)
+                         for pm, solution in zip(paths, found.solutions))
+        raise _failed(so_far, "configuration search", found.failures,
+                      offer=_restart_offer(splittable, tried=settings.allow_restarts))
 
-    t0 = time.perf_counter()
-    ends = joint_move_ends(cell, paths, solutions)
-    transits, failures = plan_transits(cell, scene, program, ends)
-    stats["transits_s"] += time.perf_counter() - t0
+    with timer.measure("transits"):
+        transits, failures = plan_transits(cell, scene, program, joint_move_ends(cell, paths, found.solutions))
+    so_far = replace(so_far, transits=tuple(transits))
     if failures:
-        raise _failed(cell, program, paths, solutions, failures, scene, stats, "joint moves", transits=transits,
-                      restarts=restarts)
-    t0, toppra_before = time.perf_counter(), stats["toppra_s"]
-    motions, blocks = build_motions(cell, paths, solutions, stats, transits, notes=notes)
-    t1 = time.perf_counter()
-    stats["motions_s"] += t1 - t0 - (stats["toppra_s"] - toppra_before)
-    trajectory, timeline = sample_trajectory(blocks, settings.time_step_s)
-    traj_failures = check_trajectory(cell, trajectory, motions, paths, blocks, timeline)
-    t2 = time.perf_counter()
-    stats["trajectory_s"] += t2 - t1
-    if traj_failures:
-        raise _failed(cell, program, paths, solutions, traj_failures, scene, stats, "trajectory",
-                      built=(motions, blocks, trajectory, timeline), restarts=restarts)
-    report = build_report(cell, motions, paths, solutions, blocks, timeline)
-    if restarts:
-        report = replace(report, restarts=restarts)
-    stats["report_s"] += time.perf_counter() - t2
-    stats["total_s"] = time.perf_counter() - t_start
-    return PlannedProgram(name=_name(program), source_file=program.source_file, robot=robot, cell=cell, motions=tuple(motions),
-                          trajectory=trajectory, report=report, weld_program=program, stats=stats)
+        raise _failed(so_far, "joint moves", failures)
+    built = _timed(so_far, paths, found.solutions, notes)
+    with timer.measure("trajectory"):
+        failures = check_trajectory(cell, built.trajectory, built.motions, paths, built.blocks, built.timeline)
+    if failures:
+        raise _failed(replace(so_far, built=built), "trajectory", failures)
+    with timer.measure("report"):
+        report = _report(so_far, built)
+    return PlannedProgram(name=_name(program), source_file=program.source_file, robot=cell.robot, cell=cell,
+                          motions=built.motions, trajectory=built.trajectory, report=report, weld_program=program,
+                          timings=timer.timings())
+
+
+@dataclass(frozen=True, eq=False)
+class Built:
+    """The motions of a plan and their timing: the blocks between stops and the sampled trajectory."""
+
+    motions: tuple  # compiler.program.Motion, in program order
+    blocks: tuple  # compiler.motions.Block
+    trajectory: object  # compiler.program.Trajectory
+    timeline: object  # compiler.trajectory.Timeline
+
+
+@dataclass(frozen=True, eq=False)
+class SoFar:
+    """What a plan holds after each stage: the success path's report and a failed plan are both made from it."""
+
+    cell: Cell
+    program: WeldProgram
+    checks: ConstraintSet
+    scene: object  # compiler.bodies.CollisionScene or None
+    paths: tuple  # compiler.path.PathModel
+    solutions: tuple  # per path its Solution; on a failed search the configuration tried first, or None
+    timer: StageTimer
+    restarts: tuple[RestartReport, ...] = ()
+    transits: tuple | None = None  # compiler.transits.Transit per joint move, once routed (None where none was found)
+    built: Built | None = None  # once the motions are timed
+
+
+def _timed(so_far: SoFar, paths, solutions, notes=None) -> Built:
+    """The motions of `paths` flown with `solutions` (the joint moves through the routed transits, when
+    given for every move), their blocks and the trajectory sampled at the cell's time step."""
+    timer, cell = so_far.timer, so_far.cell
+    transits = so_far.transits if so_far.transits is not None and len(paths) == len(so_far.paths) else None
+    with timer.measure("motions"):
+        motions, blocks = build_motions(cell, paths, solutions, timer, transits, notes=notes)
+    with timer.measure("trajectory"):
+        trajectory, timeline = sample_trajectory(blocks, cell.settings.time_step_s)
+    return Built(tuple(motions), tuple(blocks), trajectory, timeline)
+
+
+def _report(so_far: SoFar, built: Built | None, failures=(), stopped_at: str | None = None) -> PlanReport:
+    report = build_report(so_far.cell, None if built is None else built.motions, so_far.paths, so_far.solutions,
+                          None if built is None else built.blocks, None if built is None else built.timeline,
+                          failures=failures, stopped_at=stopped_at)
+    return replace(report, restarts=tuple(so_far.restarts)) if so_far.restarts else report
 
 
 def _name(program) -> str:
@@ -105,98 +138,65 @@ def _name(program) -> str:
 # --------------------------------------------------------------------------- a failed plan
 
 
-def _failed(cell, program, paths, solutions, failures, scene, stats, stage, *, transits=None, built=None,
-            restarts=(), splittable=False, tried=False):
-    """The PlanningError of a plan that stopped at `stage`, with what was planned up to there.
+def _failed(so_far: SoFar, stage: str, failures, *, offer: str | None = None) -> PlanningError:
+    """The PlanningError of a plan that stopped at `stage`, with its FailedPlan: what was planned up to there.
 
-    Paths that failed the search get the configuration the search tried first (so the robot can be
-    shown where it fails); every path whose configuration exists at all its samples is timed and
-    sampled (joint moves direct unless they were routed already), unchecked beyond `stage`. The
-    failures get their place: TCP (work object), joints and time where these are known.
+    Every path whose configuration exists at all its samples is timed and sampled by the success
+    path's own steps (joint moves direct unless they were routed already), unchecked beyond `stage`.
+    The failures get their place: TCP (work object), joints and time where these are known.
     """
+    built = so_far.built
     if built is None:
-        shown = _shown_solutions(cell, paths, solutions, scene)
-        flown = [k for k, sol in enumerate(shown) if sol is not None and not np.isnan(sol.q).any()]
-        motions = blocks = trajectory = timeline = None
+        flown = [k for k, sol in enumerate(so_far.solutions) if sol is not None and not np.isnan(sol.q).any()]
         if flown:
             try:
-                motions, blocks = build_motions(cell, [paths[k] for k in flown], [shown[k] for k in flown], stats,
-                                                transits if len(flown) == len(paths) else None)
-                trajectory, timeline = sample_trajectory(blocks, cell.settings.time_step_s)
+                built = _timed(so_far, [so_far.paths[k] for k in flown], [so_far.solutions[k] for k in flown])
             except (PlanningError, ValueError):  # no timing for what was planned: the report and the seams stay
-                motions = blocks = trajectory = timeline = None
-    else:
-        shown = solutions
-        motions, blocks, trajectory, timeline = built
-    placed = [_place(f, cell, paths, shown, motions, trajectory, scene, transits) for f in failures]
-    report = build_report(cell, motions, paths, shown, blocks, timeline, failures=placed, stopped_at=stage)
-    if restarts:
-        report = replace(report, restarts=tuple(restarts))
-    error = _planning_error(cell, placed, restarts, splittable, tried)
-    error.report = report
-    error.partial = PlannedProgram(name=_name(program), source_file=program.source_file, robot=cell.robot, cell=cell,
-                                   motions=tuple(motions or ()), trajectory=trajectory, report=report,
-                                   weld_program=program, stats=stats)
-    return error
+                built = None
+    placed = tuple(_place(f, so_far, built) for f in failures)
+    report = _report(so_far, built, failures=placed, stopped_at=stage)
+    cell, program = so_far.cell, so_far.program
+    failed = FailedPlan(name=_name(program), source_file=program.source_file, robot=cell.robot, cell=cell,
+                        motions=() if built is None else built.motions,
+                        trajectory=None if built is None else built.trajectory, report=report, failures=placed,
+                        stopped_at=stage, weld_program=program, timings=so_far.timer.timings())
+    count = len(placed)
+    more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
+    return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {placed[0].message}{more}", hint=offer,
+                         failed=failed)
 
 
-def _shown_solutions(cell, paths, solutions, scene) -> list:
-    """The solutions, with the configuration the search tried first on each path that failed (its
-    margins' best branch solved from where the path before ended), or None where there is none."""
-    robot, settings = cell.robot, cell.settings
-    score_fn = constraints.score_function(robot, settings, cap=SCORE_CAP)
-    q_prev = np.asarray(cell.home_q, dtype=float)
-    out = []
-    for pm, solution in zip(paths, solutions):
-        if solution is not None:
-            out.append(solution)
-            q_prev = solution.q[-1]
-            continue
-        if pm.failures:  # failed before any configuration was looked for (the torch frame)
-            out.append(None)
-            continue
-        found = (candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn)
-                 or candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, strict=False))
-        if not found:
-            out.append(None)
-            continue
-        q, poses = solve_branch(robot, cell.wobj, cell.tool.tcp, pm.samples, found[0], q_prev,
-                                margin=settings.joint_limit_margin_rad)
-        reach = ~np.isnan(q).any(axis=1)
-        table = constraints.margin_table(robot, np.where(reach[:, None], q, 0.0)) if reach.any() else None
-        near = near_seam(pm.samples.p, pm.weld_mask, cell.collision.nozzle_exempt_m) if scene is not None else None
-        ctx = constraints.PathContext(robot, settings, q, pm.samples.s, pm.samples.speed, pm.weld_mask,
-                                      margins=table, scene=scene, near_seam=near)
-        _, values = constraints.check_path(ctx, pm.locate, pm.group)
-        # flown at the label's speeds (not slowed where the joints could not follow: it is not checked)
-        out.append(Solution(found[0], q, poses, values, tuple(pc.speed for pc in pm.pieces),
-                            tuple(settings.air_acceleration_m_s2 for _ in pm.pieces)))
-    return out
+def _restart_offer(splittable: bool, tried: bool) -> str | None:
+    """A weld that no one configuration makes may plan in parts, if the process allows restarts."""
+    if splittable and tried:
+        return f"no split of a failing path into at most {MAX_PARTS} parts with restarts plans either"
+    if splittable:
+        return ("a path that fails may plan in parts with restarts if the cell allows them "
+                "([weld] allow_restarts = true)")
+    return None
 
 
-def _place(failure, cell, paths, shown, motions, trajectory, scene, transits):
+def _place(failure, so_far: SoFar, built: Built | None):
     """The failure with its TCP (work object, m), the joints there and its time, where known."""
+    cell, paths, shown = so_far.cell, so_far.paths, so_far.solutions
     robot = cell.robot
+    motions, trajectory = (None, None) if built is None else (built.motions, built.trajectory)
 
     def tcp_of(q):
         return tuple(float(v) for v in (np.linalg.inv(cell.wobj) @ robot.fk(q) @ cell.tool.tcp)[:3, 3])
 
-    try:
-        stage = constraints.by_name(failure.check).stage
-    except KeyError:
-        stage = constraints.PATH
+    check = so_far.checks.checking(failure.check)
+    stage = constraints.PATH if check is None else check.constraint.stage
     if stage == constraints.TRAJECTORY and failure.sample is not None and trajectory is not None:
         q = trajectory.q[failure.sample]
         return replace(failure, tcp_m=tcp_of(q), q=tuple(float(v) for v in q), t_s=float(trajectory.t[failure.sample]))
-    if failure.kind == "transit" and transits is not None:
+    if failure.kind == "transit" and so_far.transits is not None:
         # the joint move to path N (or home): where along its joint-space line the clearance is least
-        ends = [(pm.index + 1, sol) for pm, sol in zip(paths, shown)]
-        k = next((i for i, (number, _) in enumerate(ends) if number == failure.path), len(ends))
-        q_a = cell.home_q if k == 0 else shown[k - 1].q[-1]
-        q_b = cell.home_q if k == len(ends) else shown[k].q[0]
-        line = joint_line(np.asarray(q_a, dtype=float), np.asarray(q_b, dtype=float))
-        c = clearances(scene, line, np.zeros(len(line), dtype=bool))
-        q = line[int(np.argmin(c.torch if failure.check == "torch_clearance" else c.links))]
+        moves = joint_move_ends(cell, paths, shown)
+        move = next((m for m in moves[:-1] if m.path == failure.path), moves[-1])
+        line = joint_line(move.start.q, move.end.q)
+        c = clearances(so_far.scene, line, np.zeros(len(line), dtype=bool))
+        q = line[int(np.argmin(c.of(check.constraint.body_kind)))]
         return replace(failure, tcp_m=tcp_of(q), q=tuple(float(v) for v in q))
     if failure.path is None or not 0 < failure.path <= len(paths):
         return failure
@@ -231,19 +231,3 @@ def _sample_of(pm, failure) -> int | None:
     if failure.sample is not None and 0 <= failure.sample < n and at(failure.sample):
         return failure.sample
     return next((k for k in range(n) if at(k)), None)
-
-
-def _planning_error(cell, failures, restarts=(), splittable=False, tried=False) -> PlanningError:
-    count = len(failures)
-    more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
-    # a weld that no one configuration makes may plan in parts, if the process allows restarts
-    offer = None
-    if splittable and tried:
-        offer = f"no split of a failing path into at most {MAX_PARTS} parts with restarts plans either"
-    elif splittable:
-        offer = ("a path that fails may plan in parts with restarts if the cell allows them "
-                 "([weld] allow_restarts = true)")
-    return PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
-                         hint=offer, failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
-                                                              failures=tuple(failures), planned=False,
-                                                              restarts=tuple(restarts)))

@@ -13,8 +13,9 @@ from typing import Mapping
 import numpy as np
 
 from compiler.robots import Robot
-from compiler.records import PlanReport
+from compiler.records import Failure, PlanReport
 from compiler.settings import PlanSettings
+from compiler.timer import PlanTimings
 from importers.ir import Source, WeldLabel, WeldProgram
 from importers.seams import SeamSettings
 
@@ -181,4 +182,27 @@ class PlannedProgram:
     trajectory: Trajectory
     report: PlanReport  # what report.json holds (see `cad2robot check --report`)
     weld_program: WeldProgram | None = None  # what was planned (workpiece geometry for previews)
-    stats: dict = field(default_factory=dict)  # planner run time by stage, s (not part of the report: not reproducible)
+    timings: PlanTimings | None = None  # planner run time by stage (not part of the report: not reproducible)
+
+
+@dataclass(frozen=True, eq=False)
+class FailedPlan:
+    """A plan that stopped at a failing stage, with what was planned up to there: for report.json,
+    traj.csv and the preview, never for a program (no emitter takes it; docs/planner.md "A failed plan").
+
+    Paths that failed the configuration search show the configuration the search tried first; every
+    path whose configuration exists at all its samples is timed and sampled (joint moves direct
+    unless they were routed already), unchecked beyond the failing stage.
+    """
+
+    name: str
+    source_file: str
+    robot: Robot
+    cell: Cell
+    motions: tuple[Motion, ...]  # of the paths that could be timed (empty when none could)
+    trajectory: Trajectory | None  # None when nothing could be timed
+    report: PlanReport  # every segment's row, the failures, `planned` False and the stage it stopped at
+    failures: tuple[Failure, ...]  # placed: TCP, joints and time where known
+    stopped_at: str  # "configuration search", "joint moves", "trajectory"
+    weld_program: WeldProgram | None = None
+    timings: PlanTimings | None = None

@@ -131,13 +131,15 @@ def build_report(cell, motions, paths, solutions, blocks, timeline, *, failures=
     the path was timed), the failures, and no cycle times.
     """
     robot = cell.robot
-    columns = [c for c in constraints.stage(constraints.PATH) if c.report_key is not None]
+    checks = constraints.bind(cell.settings)
+    columns = [b.constraint for b in checks.stage(constraints.PATH) if b.constraint.report_key is not None]
+    joint_rate = checks.one(constraints.Role.JOINT_RATE)
     piece_time = _piece_times(motions, paths, blocks or ())
     timed_paths = {pi for pi, _ in piece_time}
     weld_time = sum(t for (pi, j), t in piece_time.items() if paths[pi].pieces[j].arc_on)
     rows, config_q = [], []
     for pm, solution in zip(paths, solutions):
-        for row, q0 in _path_rows(pm, solution, columns, piece_time if pm.index in timed_paths else None):
+        for row, q0 in _path_rows(pm, solution, columns, joint_rate, piece_time if pm.index in timed_paths else None):
             rows.append(row)
             config_q.append(q0)
     known = [k for k, q0 in enumerate(config_q) if q0 is not None and not np.isnan(q0).any()]
@@ -177,17 +179,15 @@ def _piece_times(motions, paths, blocks) -> dict[tuple[int, int], float]:
     return piece_time
 
 
-def _path_rows(pm, solution, columns, piece_time):
+def _path_rows(pm, solution, columns, joint_rate, piece_time):
     """(row, joints at the row's first sample or None) for each drawn segment or generated move of a path.
 
     `solution` None: only what the drawing says; `piece_time` None: the path was not timed."""
     if solution is not None:
         # joint speed grows with the TCP speed: an arc-off piece the planner slowed down is reported
-        # at the speed it is flown, not at its label's
+        # at the speed it is flown, not at its label's (the `Role.JOINT_RATE` constraint's column)
         slowed = np.array([solution.speeds[j] / pc.speed if pc.speed > 0 else 1.0 for j, pc in enumerate(pm.pieces)])
-        flown = dict(solution.values)
-        if "joint_speed" in flown:
-            flown["joint_speed"] = flown["joint_speed"] * slowed[pm.owner]
+        flown = solution.values if joint_rate is None else solution.values.scaled(joint_rate, slowed[pm.owner])
     groups: dict = {}
     for j, pc in enumerate(pm.pieces):
         key = pc.segment_index if pc.segment_index is not None else pc.role.value
@@ -204,8 +204,8 @@ def _path_rows(pm, solution, columns, piece_time):
     by_column = {}
     if solution is not None:
         # columns of checks that did not run (collision with no scene) are left out
-        ran = [c for c in columns if c.name in solution.values]
-        by_column = _columns_of_rows(ran, [flown[c.name] for c in ran], [idx for _, idx in rows])
+        ran = [c for c in columns if c in solution.values]
+        by_column = _columns_of_rows(ran, [flown.of(c) for c in ran], [idx for _, idx in rows])
     for r, (js, idx) in enumerate(rows):
         pc0 = pm.pieces[js[0]]
         seg = pm.path.segments[pc0.segment_index] if pc0.segment_index is not None else None
@@ -213,15 +213,15 @@ def _path_rows(pm, solution, columns, piece_time):
         # no configuration at all: every column null (nothing was measured)
         values = {} if solution is not None else {c.report_key: None for c in columns}
         for c in columns if solution is not None else ():
-            if c.name not in by_column:
+            if c not in by_column:
                 continue
-            value, worst = by_column[c.name][r]
+            value, worst = by_column[c][r]
             if value is None:
                 values[c.report_key] = None  # nothing reached: no value (a failed plan's unreachable segment)
                 continue
             values[c.report_key] = round(value, c.report_digits)
             if c.detail_key is not None:
-                values[c.detail_key] = solution.values[c.detail_key][worst]
+                values[c.detail_key] = solution.values.detail_of(c)[worst]
         speeds = solution.speeds if solution is not None else [pc.speed for pc in pm.pieces]
         row = dict(
             path=pm.index + 1,
@@ -240,7 +240,7 @@ def _path_rows(pm, solution, columns, piece_time):
 
 
 def _columns_of_rows(columns, values: list, rows: list) -> dict:
-    """{constraint name: per row (the constraint's report value of the row, the sample its detail is read
+    """{constraint: per row (the constraint's report value of the row, the sample its detail is read
     at), or (None, None) where every value is NaN (nothing reached)}, `values` (N,) per column and `rows`
     the sample indices (in order) of each row. The segment's `reduce` over its values that are not NaN
     and its `worst` sample; for the constraints that keep the table's own `reduce` and `worst`, every
@@ -262,7 +262,7 @@ def _columns_of_rows(columns, values: list, rows: list) -> dict:
                 continue
             worst = int(idx[c.worst(part, 0, len(part))]) if c.detail_key is not None else None
             found.append((c.reduce(part[~np.isnan(part)]), worst))
-        out[c.name] = found
+        out[c] = found
     if not plain:
         return out
     order = np.concatenate(rows)
@@ -270,7 +270,7 @@ def _columns_of_rows(columns, values: list, rows: list) -> dict:
     starts = np.concatenate([[0], np.cumsum(lengths[:-1])])
     row_of = np.repeat(np.arange(len(rows)), lengths)
     # "max" columns negated (exactly), so that every column is a least value
-    sign = np.array([1.0 if c.sense == "min" else -1.0 for c, _ in plain])[:, None]
+    sign = np.array([1.0 if c.sense == constraints.Sense.MIN else -1.0 for c, _ in plain])[:, None]
     v = np.stack([values_[order] for _, values_ in plain]) * sign  # (C, n)
     nan = np.isnan(v)
     nans = np.add.reduceat(nan.astype(np.int64), starts, axis=1)  # (C, R)
@@ -282,7 +282,7 @@ def _columns_of_rows(columns, values: list, rows: list) -> dict:
     first = np.minimum.reduceat(np.where(at, np.arange(len(order)), len(order)), starts, axis=1)
     best = best * sign
     for k, (c, _) in enumerate(plain):
-        out[c.name] = [(None, None) if nans[k, r] == lengths[r] else (float(best[k, r]), int(order[first[k, r]]))
+        out[c] = [(None, None) if nans[k, r] == lengths[r] else (float(best[k, r]), int(order[first[k, r]]))
                        for r in range(len(rows))]
     return out
 

@@ -97,20 +97,21 @@ def longest_parts(path: Path, overlap_m: float, plans) -> list[Part] | None:
     return [Part(part_path(path, a, b, k == 0), k + 1, len(spans), a, b) for k, (a, b) in enumerate(spans)]
 
 
-def split_where_needed(program, models, solutions, failures, cell, scene, stats, side_hint):
+def split_where_needed(program, models, found, cell, scene, timer, side_hint, checks=None):
     """Every failed path that a split into 2..MAX_PARTS parts makes plan, split (`longest_parts`: each
     part as long as it still plans, straight restart moves tried before routed ones).
 
-    (program with the parts in place of those paths, their `RestartReport`s, program comment of the
-    first weld motion of each part by its new 0-based path index), or None when no split helps.
-    A path whose torch frames already fail, or that cannot be split (`can_split`), is left alone.
+    `found`: the search's `Configurations` of `models`. (program with the parts in place of those
+    paths, their `RestartReport`s, program comment of the first weld motion of each part by its new
+    0-based path index), or None when no split helps. A path whose torch frames already fail, or that
+    cannot be split (`can_split`), is left alone.
     """
     settings = cell.settings
     first_failure = {}
-    for failure in failures:
+    for failure in found.failures:
         first_failure.setdefault(failure.path, failure.message)
     paths, reports, notes = [], [], {}
-    for pm, solution in zip(models, solutions):
+    for pm, solution in zip(models, found.solutions):
         parts = None
         if solution is None and not pm.failures and can_split(pm.path):
 
@@ -122,12 +123,12 @@ def split_where_needed(program, models, solutions, failures, cell, scene, stats,
                 if model.failures:
                     return None
                 after = cell if before is None else dataclasses.replace(cell, home_q=before.q[-1])
-                found, failed = choose_configurations([model], after, stats=stats, scene=scene)
-                if failed or found[0] is None:
+                tried = choose_configurations([model], after, timer=timer, scene=scene, checks=checks)
+                if tried.failures or tried.solutions[0] is None:
                     return None
-                if before is not None and not _move_clear(cell, scene, program, before, found[0], routed):
+                if before is not None and not _move_clear(cell, scene, program, before, tried.solutions[0], routed):
                     return None
-                return found[0]
+                return tried.solutions[0]
 
             # straight restart moves first (quick to check), then moves routed over the part
             for routed in (False, True):
@@ -166,7 +167,7 @@ def _move_clear(cell, scene, program, before, after, routed: bool) -> bool:
         start, end = Target(before.poses[-1], before.q[-1]), Target(after.poses[0], after.q[0])
         return route(cell, scene, program, start, end, sampling=False) is not None
     q = joint_line(before.q[-1], after.q[0])
-    return float(clearances(scene, q, np.zeros(len(q), dtype=bool)).margin(cell.settings).min()) >= 0.0
+    return float(clearances(scene, q, np.zeros(len(q), dtype=bool)).margin().min()) >= 0.0
 
 
 def _where(path: Path) -> str:

@@ -8,15 +8,16 @@ SI units; poses are TCP poses in the work object, the robot wants flange poses i
 from __future__ import annotations
 
 import math
-import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from compiler import constraints
 from compiler.bodies import clearances, near_seam
+from compiler.constraints import CheckedValues, ConstraintSet, Role
 from compiler.path import ORIENT_LENGTH, PathSamples
 from compiler.records import Failure
+from compiler.timer import StageTimer
 from compiler.torch import rot_z
 
 SCORE_CAP = 2.0  # margins beyond twice their threshold count as equally good
@@ -113,21 +114,40 @@ class Candidate:
     score: float  # bottleneck of the normalised margins on the knots (>= 1: every margin holds there)
 
 
-@dataclass(eq=False)
-class KnotSearch:
-    """One path's search: the knots, the turn grid, and (once solved) IK and scores on knots x grid."""
+@dataclass(frozen=True, eq=False)
+class KnotGrid:
+    """One path's search grid: the knots and the turn angles, and the TCP poses to solve on knots x turns."""
 
     knots: np.ndarray  # (M,) sample indices
     grid: np.ndarray  # (K,) turn angles
     poses: np.ndarray  # (M * K, 4, 4) TCP poses in the work object, knot-major
-    q: np.ndarray | None = None  # (M, K, B, 6) of the branches kept
-    valid: np.ndarray | None = None  # (M, K, B)
-    branches: np.ndarray | None = None  # (B,) branch numbers kept
-    score: np.ndarray | None = None  # (M, K, B), UNREACHABLE where not valid
+
+
+@dataclass(frozen=True, eq=False)
+class KnotSolution:
+    """IK and scores on one path's knots x turns (`solve_knots`), the branches that may cover the path kept."""
+
+    on: KnotGrid
+    q: np.ndarray  # (M, K, B, 6) of the branches kept
+    valid: np.ndarray  # (M, K, B)
+    branches: np.ndarray  # (B,) branch numbers kept
+    score: np.ndarray  # (M, K, B), UNREACHABLE where not valid
     collisions_measured: bool = False  # the states that collide are taken out (UNREACHABLE) already
 
+    @property
+    def knots(self) -> np.ndarray:
+        return self.on.knots
 
-def knot_search(samples: PathSamples, settings) -> KnotSearch:
+    @property
+    def grid(self) -> np.ndarray:
+        return self.on.grid
+
+    @property
+    def poses(self) -> np.ndarray:
+        return self.on.poses
+
+
+def knot_search(samples: PathSamples, settings) -> KnotGrid:
     """The knots (about one turn step of allowed turning apart) and the TCP poses to solve on them."""
     grid = turn_grid(settings.turn_rad, settings.turn_step_rad)
     k_n = len(grid)
@@ -141,46 +161,48 @@ def knot_search(samples: PathSamples, settings) -> KnotSearch:
     m_n = len(knots)
     p, R = samples.p[knots], samples.R[knots]
     poses = tcp_poses(np.repeat(p, k_n, axis=0), np.repeat(R, k_n, axis=0), np.tile(grid, m_n))
-    return KnotSearch(knots, grid, poses)
+    return KnotGrid(knots, grid, poses)
 
 
-def solve_knots(robot, wobj, tcp, searches: list[KnotSearch], score_fn, *, stats=None, strict=True) -> None:
-    """IK and scores of several paths' searches at once (one IK and one margin call for all: the
-    work per path is small, the cost per call is not). Fills q, valid, branches and score in place."""
-    if not searches:
-        return
-    t0 = time.perf_counter()
-    q_all = robot.ik(flange_poses(np.concatenate([sr.poses for sr in searches]), wobj, tcp))
-    if stats is not None:
-        stats["ik_s"] = stats.get("ik_s", 0.0) + time.perf_counter() - t0
-    rows, start = [], 0
-    for sr in searches:
-        m_n, k_n = len(sr.knots), len(sr.grid)
+def solve_knots(robot, wobj, tcp, grids: list[KnotGrid], score_fn, *, timer: StageTimer | None = None,
+                strict=True) -> list[KnotSolution]:
+    """IK and scores of several paths' grids at once (one IK and one margin call for all: the work
+    per path is small, the cost per call is not): a `KnotSolution` per grid."""
+    if not grids:
+        return []
+    timer = timer or StageTimer()
+    with timer.measure("ik"):
+        q_all = robot.ik(flange_poses(np.concatenate([g.poses for g in grids]), wobj, tcp))
+    kept, rows, start = [], [], 0
+    for g in grids:
+        m_n, k_n = len(g.knots), len(g.grid)
         q = q_all[start : start + m_n * k_n].reshape(m_n, k_n, 8, 6)
         start += m_n * k_n
         valid = ~np.isnan(q).any(axis=-1)
         # only branches that reach every knot at some turn can cover the path (strict) or most of it
         keep = valid.any(axis=1).all(axis=0) if strict else valid.any(axis=(0, 1))
-        sr.branches = np.flatnonzero(keep)
-        sr.q, sr.valid = q[:, :, sr.branches], valid[:, :, sr.branches]
-        sr.score = np.full((m_n, k_n, len(sr.branches)), UNREACHABLE)
-        if len(sr.branches) and sr.valid.any():
-            rows.append(sr.q[sr.valid])
+        branches = np.flatnonzero(keep)
+        q, valid = q[:, :, branches], valid[:, :, branches]
+        kept.append((branches, q, valid))
+        if len(branches) and valid.any():
+            rows.append(q[valid])
+    scores = None
     if rows:
-        t0 = time.perf_counter()
-        scores = np.minimum(score_fn(np.concatenate(rows)), SCORE_CAP)
-        if stats is not None:
-            stats["margins_s"] = stats.get("margins_s", 0.0) + time.perf_counter() - t0
-        start = 0
-        for sr in searches:
-            if len(sr.branches) and sr.valid.any():
-                count = int(sr.valid.sum())
-                sr.score[sr.valid] = scores[start : start + count]
-                start += count
+        with timer.measure("margins"):
+            scores = np.minimum(score_fn(np.concatenate(rows)), SCORE_CAP)
+    out, start = [], 0
+    for g, (branches, q, valid) in zip(grids, kept):
+        score = np.full((len(g.knots), len(g.grid), len(branches)), UNREACHABLE)
+        if len(branches) and valid.any():
+            count = int(valid.sum())
+            score[valid] = scores[start : start + count]
+            start += count
+        out.append(KnotSolution(g, q, valid, branches, score))
+    return out
 
 
-def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, stats=None, strict=True,
-               search: KnotSearch | None = None) -> list[Candidate]:
+def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, timer: StageTimer | None = None,
+               strict=True, search: KnotSolution | None = None) -> list[Candidate]:
     """Branches with their best turn profile, best bottleneck first (unreachable branches left out).
 
     DP over knots (about one turn step of allowed turning apart) x turn grid, per branch: the value
@@ -188,16 +210,15 @@ def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, st
     by what the turn rate allows over that distance, and must not need joint speeds beyond the
     limits at the sample speed (that rules out wrist flips and axis-4/6 swings between knots).
     `strict=False` drops that rule: used only to explain why no configuration exists.
-    `search`: the path's knot search already solved by `solve_knots` (with the same `strict`).
+    `search`: the path's knot grid already solved by `solve_knots` (with the same `strict`).
     """
     if search is None:
-        search = knot_search(samples, settings)
-        solve_knots(robot, wobj, tcp, [search], score_fn, stats=stats, strict=strict)
+        (search,) = solve_knots(robot, wobj, tcp, [knot_search(samples, settings)], score_fn, timer=timer, strict=strict)
     return candidates_of(robot, settings, [(samples, search)], strict=strict)[0]
 
 
 def candidates_of(robot, settings, jobs, *, strict=True) -> list[list[Candidate]]:
-    """`candidates` of several paths, each (samples, its knot search solved by `solve_knots`): the
+    """`candidates` of several paths, each (samples, its `KnotSolution`): the
     paths with as many knots, turns and branches are searched together, their DP steps one array
     operation for all (every number as for the path alone: the operations are element by element)."""
     out: list = [[] for _ in jobs]
@@ -321,27 +342,34 @@ def _dp(jobs, robot, settings, strict: bool) -> list[list[Candidate]]:
     return out
 
 
-def branch_solutions(robot, wobj, tcp, jobs, *, stats=None) -> list[tuple[np.ndarray, np.ndarray]]:
-    """(q (N, 6) of the candidate's branch, TCP poses (N, 4, 4)) for each (samples, candidate) job,
-    NaN where the branch does not exist; axes 4 and 6 as IK gives them. One IK call for all jobs."""
+@dataclass(frozen=True, eq=False)
+class BranchSolution:
+    """A candidate's branch solved at every sample of its path: the joints (NaN where the branch does not
+    exist) and the TCP poses in the work object with the free turn applied."""
+
+    q: np.ndarray  # (N, 6)
+    poses: np.ndarray  # (N, 4, 4)
+
+
+def branch_solutions(robot, wobj, tcp, jobs, *, timer: StageTimer | None = None) -> list[BranchSolution]:
+    """The `BranchSolution` of each (samples, candidate) job, axes 4 and 6 as IK gives them. One IK call for all jobs."""
     poses = [tcp_poses(samples.p, samples.R, candidate.phi) for samples, candidate in jobs]
     if not poses:
         return []
-    t0 = time.perf_counter()
-    q_all = robot.ik(flange_poses(np.concatenate(poses), wobj, tcp))
-    if stats is not None:
-        stats["ik_s"] = stats.get("ik_s", 0.0) + time.perf_counter() - t0
+    with (timer or StageTimer()).measure("ik"):
+        q_all = robot.ik(flange_poses(np.concatenate(poses), wobj, tcp))
     out, start = [], 0
     for (_, candidate), pose in zip(jobs, poses):
-        out.append((q_all[start : start + len(pose), candidate.branch, :], pose))
+        out.append(BranchSolution(q_all[start : start + len(pose), candidate.branch, :], pose))
         start += len(pose)
     return out
 
 
-def solve_branch(robot, wobj, tcp, samples: PathSamples, candidate: Candidate, q_ref=None, *, stats=None, margin=0.0):
-    """Joint solution (N, 6) of the candidate's branch at every sample, NaN where it does not exist."""
-    (q, poses), = branch_solutions(robot, wobj, tcp, [(samples, candidate)], stats=stats)
-    return unwrap_wrist(q, robot.joint_limits, q_ref, margin), poses
+def solve_branch(robot, wobj, tcp, samples: PathSamples, candidate: Candidate, q_ref=None, *,
+                 timer: StageTimer | None = None, margin=0.0) -> BranchSolution:
+    """The candidate's branch at every sample (NaN where it does not exist), axes 4 and 6 unwrapped from q_ref."""
+    (solved,) = branch_solutions(robot, wobj, tcp, [(samples, candidate)], timer=timer)
+    return BranchSolution(unwrap_wrist(solved.q, robot.joint_limits, q_ref, margin), solved.poses)
 
 
 # ----------------------------------------------------------------------------- the whole program
@@ -356,43 +384,81 @@ class Solution:
     candidate: Candidate
     q: np.ndarray  # (N, 6) joint solution at every sample
     poses: np.ndarray  # (N, 4, 4) TCP poses in the work object (the free turn applied)
-    values: dict  # constraint name -> (N,) values, as checked
+    values: CheckedValues  # every path-stage constraint's (N,) values, as checked
     speeds: tuple[float, ...]  # per piece: TCP speed (arc-off pieces slowed where the joints need it)
     accelerations: tuple[float, ...]  # per piece: TCP acceleration cap with the arc off
 
 
-def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None) -> tuple[list, list]:
-    """A checked configuration for every path, in order: (solutions, failures); None where a path failed.
+@dataclass(frozen=True, eq=False)
+class Tried:
+    """One candidate of a path solved and checked: its branch, what failed (nothing: it may be chosen), the values."""
 
-    Paths are searched in batches (their knot searches and best candidates solved by shared IK and
+    candidate: Candidate
+    branch: BranchSolution
+    failures: tuple[Failure, ...]
+    values: CheckedValues
+
+
+@dataclass(frozen=True, eq=False)
+class SolvedAhead:
+    """A path's best candidate solved with its batch, as if each path before it took its best: the
+    same numbers as solving it alone, while `q_prev` is where the path before really ended."""
+
+    q_prev: np.ndarray  # (6,) where the path before was assumed to end (the wrist unwrapping starts there)
+    branch: BranchSolution
+    margins: constraints.MarginTable | None  # None where the branch reaches no sample
+    measured: object | None  # compiler.bodies.Clearances of the batch's query, None without a scene
+
+
+@dataclass(frozen=True, eq=False)
+class Configurations:
+    """What the search found for the paths of a program, in order."""
+
+    solutions: tuple[Solution | None, ...]  # the checked configuration of each path, None where it failed
+    failures: tuple[Failure, ...]  # every path's failures, in path order
+    # with `show_failed`: where a path failed, the configuration the search tried first on it (its failures
+    # are those of this one; flown at the label's speeds, unchecked beyond them), None where there is none;
+    # the solutions elsewhere. For a failed plan's report, trajectory and preview.
+    shown: tuple[Solution | None, ...]
+
+
+def choose_configurations(paths, cell, *, progress=None, timer: StageTimer | None = None, scene=None,
+                          checks: ConstraintSet | None = None, show_failed: bool = False) -> Configurations:
+    """A checked configuration for every path, in order, or the failures of the paths that have none.
+
+    Paths are searched in batches (their knot grids and best candidates solved by shared IK and
     margin calls); each path's candidates are then checked in order of their margins, the first that
-    passes every path-stage constraint wins, and the next path starts from where it ended.
+    passes every path-stage constraint of `checks` (default: the table bound to the cell) wins, and
+    the next path starts from where it ended.
     """
     robot, settings = cell.robot, cell.settings
+    timer = timer or StageTimer()
+    checks = checks or constraints.bind(settings)
     score_fn = constraints.score_function(robot, settings, cap=SCORE_CAP)
-    margin = settings.joint_limit_margin_rad
+    margin = checks.one(Role.JOINT_RANGE).si
     q_prev = np.asarray(cell.home_q, dtype=float)
-    solutions, failures = [], []
+    solutions, failures, shown = [], [], []
     total = len(paths)
     # the ends of approaches, escapes and generated moves within nozzle_exempt_mm of the seam
     near = ({pm.index: near_seam(pm.samples.p, pm.weld_mask, cell.collision.nozzle_exempt_m) for pm in paths}
             if scene is not None else {})
-    for batch in _batches(paths, cell, score_fn, stats):
-        t0 = time.perf_counter()
-        searches = {pm.index: search for pm, search in batch}
-        searched = [(pm, search) for pm, search in batch if not pm.failures]
-        found = {pm.index: cands for (pm, _), cands in
-                 zip(searched, candidates_of(robot, settings, [(pm.samples, search) for pm, search in searched]))}
-        stats["search_s"] += time.perf_counter() - t0
-        ahead = _first_candidates_ahead(cell, [pm for pm, _ in batch], found, q_prev, margin, stats, scene, near)
+    for batch in _batches(paths, cell, score_fn, timer):
+        with timer.measure("search"):
+            searches = {pm.index: search for pm, search in batch}
+            searched = [(pm, search) for pm, search in batch if not pm.failures]
+            found = {pm.index: cands for (pm, _), cands in
+                     zip(searched, candidates_of(robot, settings, [(pm.samples, search) for pm, search in searched]))}
+        ahead = _first_candidates_ahead(cell, checks, [pm for pm, _ in batch], found, q_prev, margin, timer, scene,
+                                        near)
         for pm, _ in batch:
             if progress is not None:
                 progress(pm.index, total, f"path {pm.index + 1}")
             if pm.failures:
                 failures.extend(pm.failures)
                 solutions.append(None)
+                shown.append(None)
                 continue
-            chosen, first_failures = None, None
+            chosen, first = None, None
             queue, tried, repairs = list(found[pm.index]), set(), 0
             k = -1
             while queue:
@@ -402,126 +468,170 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
                     continue
                 tried.add(key)
                 k += 1
-                if k == 0 and pm.index in ahead and np.array_equal(ahead[pm.index][0], q_prev):
-                    _, q, poses, table, clear = ahead.pop(pm.index)  # solved with this very q_prev: the same numbers
+                early = ahead.pop(pm.index, None) if k == 0 else None
+                if early is not None and np.array_equal(early.q_prev, q_prev):  # solved from this very q_prev
+                    attempt = _checked(pm, cell, checks, cand, early.branch, early.margins, timer, scene,
+                                       near.get(pm.index), measured=early.measured)
                 else:
-                    clear = None
-                    q, poses = solve_branch(robot, cell.wobj, cell.tool.tcp, pm.samples, cand, q_prev, stats=stats,
-                                            margin=margin)
-                    t0 = time.perf_counter()
-                    reach = ~np.isnan(q).any(axis=1)
-                    table = constraints.margin_table(robot, np.where(reach[:, None], q, 0.0)) if reach.any() else None
-                    stats["margins_s"] += time.perf_counter() - t0
-                t0 = time.perf_counter()
-                fails, values = _check(pm, robot, settings, q, table, scene=scene, near=near.get(pm.index),
-                                       clear=clear)
-                stats["checks_s"] += time.perf_counter() - t0
-                if not fails:
-                    chosen = (cand, q, poses, values)
+                    attempt = _solved_and_checked(pm, cell, checks, cand, q_prev, margin, timer, scene,
+                                                  near.get(pm.index))
+                if not attempt.failures:
+                    chosen = attempt
                     break
-                if first_failures is None:
-                    first_failures = fails
-                if (repairs < MAX_COLLISION_REPAIRS and searches.get(pm.index) is not None
-                        and _forbid_colliding_turns(searches[pm.index], cand, values, settings, scene,
-                                                        near.get(pm.index))):
+                if first is None:
+                    first = attempt
+                repaired = None
+                if repairs < MAX_COLLISION_REPAIRS and searches.get(pm.index) is not None:
+                    repaired = _forbid_colliding_turns(searches[pm.index], cand, attempt.values, checks, scene,
+                                                       near.get(pm.index))
+                if repaired is not None:
                     # the turn profile drove the torch or the arm into something: search again without
                     # the knot states it collided at (lazy collision checking: only turns that were tried)
                     repairs += 1
-                    t0 = time.perf_counter()
-                    queue = candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn, stats=stats,
-                                       search=searches[pm.index])
-                    stats["search_s"] += time.perf_counter() - t0
+                    searches[pm.index] = repaired
+                    with timer.measure("search"):
+                        queue = candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn,
+                                           timer=timer, search=repaired)
             if chosen is None:
-                failures.extend(first_failures or _no_configuration(pm, cell, scene, near.get(pm.index)))
+                failures.extend(first.failures if first is not None else
+                                _no_configuration(pm, cell, checks, timer, scene, near.get(pm.index)))
                 solutions.append(None)
+                if show_failed:
+                    if first is None:
+                        first = _tried_without_the_speed_rule(pm, cell, checks, score_fn, q_prev, margin, timer,
+                                                              scene, near.get(pm.index))
+                    shown.append(None if first is None else _at_label_speeds(pm, settings, first))
+                else:
+                    shown.append(None)
                 continue
-            t0 = time.perf_counter()
-            speeds, accels = _air_speeds(pm, robot, chosen[1], chosen[3]["joint_speed"], settings)
-            stats["checks_s"] += time.perf_counter() - t0
-            solutions.append(Solution(*chosen, speeds, accels))
-            q_prev = chosen[1][-1]
-    return solutions, failures
+            with timer.measure("checks"):
+                speeds, accels = _air_speeds(pm, robot, chosen.branch.q,
+                                             chosen.values.of(checks.one(Role.JOINT_RATE)), checks, settings)
+            solution = Solution(chosen.candidate, chosen.branch.q, chosen.branch.poses, chosen.values, speeds, accels)
+            solutions.append(solution)
+            shown.append(solution)
+            q_prev = solution.q[-1]
+    return Configurations(tuple(solutions), tuple(failures), tuple(shown))
 
 
 MAX_COLLISION_REPAIRS = 6  # searches again per path after a turn profile collided
 
 
-def _forbid_colliding_turns(search: KnotSearch, cand: Candidate, values: dict, settings, scene, near) -> bool:
-    """After `cand` failed a clearance check: take out of the knot search every (knot, turn, branch)
+def _margins(checks: ConstraintSet, robot, q: np.ndarray, timer: StageTimer):
+    """The margin table of a branch where it reaches (None where it reaches no sample)."""
+    reach = ~np.isnan(q).any(axis=1)
+    if not reach.any():
+        return None
+    with timer.measure("margins"):
+        return checks.margin_table(robot, np.where(reach[:, None], q, 0.0))
+
+
+def _checked(pm, cell, checks: ConstraintSet, cand: Candidate, branch: BranchSolution, margins, timer: StageTimer,
+             scene=None, near=None, *, measured=None, weld_mask=None) -> Tried:
+    """Every path-stage constraint on a candidate's solved branch (`measured`: its clearances, when known)."""
+    with timer.measure("checks"):
+        ctx = constraints.PathContext(cell.robot, cell.settings, branch.q, pm.samples.s, pm.samples.speed,
+                                      pm.weld_mask if weld_mask is None else weld_mask, margins=margins, scene=scene,
+                                      near_seam=near, poses=branch.poses, measured=measured)
+        fails, values = checks.check_path(ctx, pm.locate, pm.group)
+    return Tried(cand, branch, tuple(fails), values)
+
+
+def _solved_and_checked(pm, cell, checks: ConstraintSet, cand: Candidate, q_prev, margin: float, timer: StageTimer,
+                        scene=None, near=None, *, weld_mask=None) -> Tried:
+    """A candidate's branch solved from q_prev (axes 4 and 6 kept `margin` inside their limits where
+    they can be), tabled and checked."""
+    branch = solve_branch(cell.robot, cell.wobj, cell.tool.tcp, pm.samples, cand, q_prev, timer=timer, margin=margin)
+    return _checked(pm, cell, checks, cand, branch, _margins(checks, cell.robot, branch.q, timer), timer, scene, near,
+                    weld_mask=weld_mask)
+
+
+def _tried_without_the_speed_rule(pm, cell, checks, score_fn, q_prev, margin, timer, scene, near) -> Tried | None:
+    """For a path no configuration covers: its best branch with the turn profile searched without the
+    joint-speed rule between knots (so the robot can be shown where it fails), or None."""
+    found = candidates(cell.robot, cell.wobj, cell.tool.tcp, pm.samples, cell.settings, score_fn, timer=timer,
+                       strict=False)
+    if not found:
+        return None
+    return _solved_and_checked(pm, cell, checks, found[0], q_prev, margin, timer, scene, near)
+
+
+def _at_label_speeds(pm, settings, attempt: Tried) -> Solution:
+    """A tried configuration as a solution flown at the label's speeds (not slowed where the joints could
+    not follow: it is not checked)."""
+    return Solution(attempt.candidate, attempt.branch.q, attempt.branch.poses, attempt.values,
+                    tuple(pc.speed for pc in pm.pieces), tuple(settings.air_acceleration_m_s2 for _ in pm.pieces))
+
+
+def _forbid_colliding_turns(search: KnotSolution, cand: Candidate, values: CheckedValues, checks: ConstraintSet,
+                            scene, near) -> KnotSolution | None:
+    """After `cand` failed a clearance check: the knot solution without every (knot, turn, branch)
     state that collides (measured at every knot the first time, so the DP no longer offers a turn
-    that collides at a knot), and the states `cand` used next to the samples where it failed (a
-    collision between knots). False when no clearance failed or the torch may not turn."""
-    if len(search.grid) < 2 or search.score is None or scene is None:
-        return False
+    that collides at a knot), and without the states `cand` used next to the samples where it failed
+    (a collision between knots). None when no clearance failed or the torch may not turn."""
+    if len(search.grid) < 2 or scene is None:
+        return None
     bad = np.zeros(len(cand.phi), dtype=bool)
-    for name in ("torch_clearance", "link_clearance"):
-        if name in values:
+    for bound in checks.clearances:
+        if bound.constraint in values:
             with np.errstate(invalid="ignore"):
-                bad |= values[name] < settings.threshold(name)
+                # the values are in mm and the SI threshold in m, as this rule has always compared them:
+                # only a near-contact starts a repair (kept so that every program stays the same)
+                bad |= values.of(bound) < bound.si
     b_index = np.flatnonzero(search.branches == cand.branch)
     if not bad.any() or not len(b_index):
-        return False
+        return None
+    score = search.score.copy()
     if not search.collisions_measured:
-        search.collisions_measured = True
         m_n, k_n, nb = search.valid.shape
         states = np.flatnonzero(search.valid.reshape(-1))
         if len(states):
             q = search.q.reshape(-1, 6)[states]
             knot_of_state = states // (k_n * nb)
             tip_free = (np.zeros(len(search.knots), dtype=bool) if near is None else near[search.knots])[knot_of_state]
-            hits = clearances(scene, q, tip_free).margin(settings) < 0.0
-            search.score.reshape(-1)[states[hits]] = UNREACHABLE
+            hits = clearances(scene, q, tip_free).margin() < 0.0
+            score.reshape(-1)[states[hits]] = UNREACHABLE
     samples = np.flatnonzero(bad)
     m = np.clip(np.searchsorted(search.knots, samples, side="right") - 1, 0, len(search.knots) - 1)
     knots = np.unique(np.concatenate([m, np.minimum(m + 1, len(search.knots) - 1)]))
     turns = np.abs(search.grid[None, :] - cand.phi[search.knots[knots]][:, None]).argmin(axis=1)
-    search.score[knots, turns, b_index[0]] = UNREACHABLE
-    return True
+    score[knots, turns, b_index[0]] = UNREACHABLE
+    return replace(search, score=score, collisions_measured=True)
 
 
-def _check(pm, robot, settings, q, table, weld_mask=None, scene=None, near=None, clear=None):
-    ctx = constraints.PathContext(robot, settings, q, pm.samples.s, pm.samples.speed,
-                                  pm.weld_mask if weld_mask is None else weld_mask, margins=table, scene=scene,
-                                  near_seam=near)
-    if clear is not None:
-        ctx.cache["clearances"] = clear  # measured with the batch, from these very q
-    return constraints.check_path(ctx, pm.locate, pm.group)
-
-
-def _batches(paths, cell, score_fn, stats):
-    """Lists of (PathModel, KnotSearch or None) of every path in order; the knot searches of a batch
+def _batches(paths, cell, score_fn, timer: StageTimer):
+    """Lists of (PathModel, KnotSolution or None) of every path in order; the knot grids of a batch
     are solved together before the batch is handed out."""
     batch, poses = [], 0
     for k, pm in enumerate(paths):
-        t0 = time.perf_counter()
-        search = None if pm.failures else knot_search(pm.samples, cell.settings)
-        stats["paths_s"] += time.perf_counter() - t0
-        batch.append((pm, search))
-        if search is not None:
-            poses += len(search.poses)
+        with timer.measure("paths"):
+            grid = None if pm.failures else knot_search(pm.samples, cell.settings)
+        batch.append((pm, grid))
+        if grid is not None:
+            poses += len(grid.poses)
         if poses >= SEARCH_BATCH_POSES or k + 1 == len(paths):
-            solve_knots(cell.robot, cell.wobj, cell.tool.tcp, [sr for _, sr in batch if sr is not None], score_fn,
-                        stats=stats)
-            yield batch
+            solved = iter(solve_knots(cell.robot, cell.wobj, cell.tool.tcp, [g for _, g in batch if g is not None],
+                                      score_fn, timer=timer))
+            yield [(pm, None if g is None else next(solved)) for pm, g in batch]
             batch, poses = [], 0
 
 
-def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats, scene=None, near=None) -> dict:
+def _first_candidates_ahead(cell, checks: ConstraintSet, batch, found, q_prev, margin, timer: StageTimer, scene=None,
+                            near=None) -> dict[int, SolvedAhead]:
     """The best candidate of every path of a batch solved, its margins tabled and its clearances
-    measured together, as if each path took its best candidate: {index: (q_prev assumed, q, poses,
-    margin table, clearances or None)}. One clearance query for the batch, each path a run of its
-    own (the same values as alone, whatever the batch). The
-    wrist unwrapping depends on where the path before ended, so an entry holds only while its
-    assumed q_prev is the real one (the search falls back to solving the path alone)."""
-    robot, settings = cell.robot, cell.settings
+    measured together, as if each path took its best candidate. One clearance query for the batch,
+    each path a run of its own (the same values as alone, whatever the batch). The wrist unwrapping
+    depends on where the path before ended, so an entry holds only while its assumed q_prev is the
+    real one (the search falls back to solving the path alone)."""
+    robot = cell.robot
     models = {pm.index: pm for pm in batch}
     jobs = [(pm.index, pm.samples, found[pm.index][0]) for pm in batch if found.get(pm.index)]
-    solved = branch_solutions(robot, cell.wobj, cell.tool.tcp, [(smp, cand) for _, smp, cand in jobs], stats=stats)
-    ahead, rows, runs, count = {}, [], [], 0
-    for (pi, _, _), (q_raw, poses) in zip(jobs, solved):
-        q = unwrap_wrist(q_raw, robot.joint_limits, q_prev, margin)
+    solved = branch_solutions(robot, cell.wobj, cell.tool.tcp, [(smp, cand) for _, smp, cand in jobs], timer=timer)
+    branches, starts, rows, runs, count = {}, {}, [], [], 0
+    for (pi, _, _), raw in zip(jobs, solved):
+        q = unwrap_wrist(raw.q, robot.joint_limits, q_prev, margin)
         reach = ~np.isnan(q).any(axis=1)
-        ahead[pi] = (q_prev, q, poses, None, None)
+        branches[pi], starts[pi] = BranchSolution(q, raw.poses), q_prev
         if reach.any():
             rows.append((pi, np.where(reach[:, None], q, 0.0)))
             # the checks and the report need of sigma_min each segment's smallest value and the values
@@ -531,36 +641,28 @@ def _first_candidates_ahead(cell, batch, found, q_prev, margin, stats, scene=Non
             count = int(run[-1]) + 1
             runs.append(np.where(reach, run, -1))
         q_prev = q[-1]
+    tables, measured = {}, {}
     if rows:
-        t0 = time.perf_counter()
-        table = constraints.margin_table(robot, np.concatenate([r for _, r in rows]),
-                                         sigma_runs=(np.concatenate(runs), settings.sigma_min))
-        stats["margins_s"] += time.perf_counter() - t0
+        with timer.measure("margins"):
+            table = checks.margin_table(robot, np.concatenate([r for _, r in rows]), runs=np.concatenate(runs))
         start = 0
         for pi, r in rows:
-            part = {key: value[start : start + len(r)] for key, value in table.items()}
-            ahead[pi] = ahead[pi][:3] + (part, None)
+            tables[pi] = table.part(start, start + len(r))
             start += len(r)
     if rows and scene is not None:
-        t0 = time.perf_counter()
-        tip_free = np.concatenate([models[pi].weld_mask if near.get(pi) is None else near[pi] for pi, _ in rows])
-        measured = clearances(scene, np.concatenate([r for _, r in rows]), tip_free,
-                              sequence=constraints.sequence_threshold(settings),
-                              runs=np.concatenate([np.full(len(r), pi) for pi, r in rows]))
-        stats["checks_s"] += time.perf_counter() - t0
+        with timer.measure("checks"):
+            tip_free = np.concatenate([models[pi].weld_mask if near.get(pi) is None else near[pi] for pi, _ in rows])
+            together = clearances(scene, np.concatenate([r for _, r in rows]), tip_free,
+                                  sequence=scene.sequence_threshold,
+                                  runs=np.concatenate([np.full(len(r), pi) for pi, r in rows]))
         start = 0
         for pi, r in rows:
-            ahead[pi] = ahead[pi][:4] + (measured.part(start, start + len(r)),)
+            measured[pi] = together.part(start, start + len(r))
             start += len(r)
-    return ahead
+    return {pi: SolvedAhead(starts[pi], branch, tables.get(pi), measured.get(pi)) for pi, branch in branches.items()}
 
 
-def _configuration_failure(location, text: str, hint: str) -> Failure:
-    return Failure.at(location, "configuration", None, None,
-                      constraints.message(location, "", None, None, "", hint, text=text))
-
-
-def _no_configuration(pm, cell, scene=None, near=None) -> list[Failure]:
+def _no_configuration(pm, cell, checks: ConstraintSet, timer: StageTimer, scene=None, near=None) -> list[Failure]:
     """Why no branch covers a path: the samples no configuration reaches, or else the first flip."""
     robot, settings = cell.robot, cell.settings
     grid = turn_grid(settings.turn_rad, settings.turn_step_rad)
@@ -570,11 +672,8 @@ def _no_configuration(pm, cell, scene=None, near=None) -> list[Failure]:
     for phi in grid:
         q = robot.ik(flange_poses(tcp_poses(smp.p, smp.R, np.full(n, phi)), cell.wobj, cell.tool.tcp))
         reach_any |= ~np.isnan(q).any(axis=-1).all(axis=-1)
-    reach = constraints.by_name("reach")
-    out = [Failure.at(pm.locate(a), "reach", None, None,
-                      constraints.message(pm.locate(a), reach.what, None, None, "",
-                                          "move the work object closer to the robot, or change the torch angles or the tool"))
-           for a, _ in constraints.runs(~reach_any, pm.group)]
+    configuration = checks.one(Role.CONFIGURATION).constraint
+    out = checks.one(Role.REACH).constraint.unreached(reach_any, pm.locate, pm.group)
     if not out:
         # every sample is reachable, but no one branch reaches them all: where the branch that covers
         # most of the path gives out, say why (a wrist flip through axis 5 = 0 is the usual reason)
@@ -587,41 +686,28 @@ def _no_configuration(pm, cell, scene=None, near=None) -> list[Failure]:
                 if not edges:
                     continue
                 edge = edges[0]
-                table = constraints.margin_table(robot, q0[edge : edge + 1, best])
-                for name in ("wrist", "shoulder", "elbow"):
-                    check = constraints.by_name(name)
-                    threshold = check.threshold(settings)
-                    value = table[check.margin_key][0]
-                    if value < threshold:
-                        location = pm.locate(edge)
-                        out.append(Failure.at(location, name, value, threshold, constraints.message(
-                            location, check.what, value, threshold, check.unit,
-                            check.hint + "; the path passes the singularity and would need a configuration change there")))
+                table = checks.margin_table(robot, q0[edge : edge + 1, best])
+                for bound in checks.having(Role.NAMED_SINGULARITY):
+                    value = getattr(table, bound.constraint.margin_key)[0]
+                    if value < bound.threshold:
+                        out.append(bound.constraint.passed_singularity(pm.locate(edge), value, bound.threshold))
                         break
                 else:
-                    out.append(_configuration_failure(
-                        pm.locate(a), "configuration change needed",
-                        "the robot would have to change configuration here (not possible inside a linear move): "
-                        "split the path, allow the torch to turn, or move the work object"))
+                    out.append(configuration.change_needed(pm.locate(a)))
     if not out:
         # every sample is reachable: let the best branch flip, and let the checks say where and why
         score_fn = constraints.score_function(robot, settings, cap=SCORE_CAP)
         found = candidates(robot, cell.wobj, cell.tool.tcp, smp, settings, score_fn, strict=False)
         if found:
-            q, _ = solve_branch(robot, cell.wobj, cell.tool.tcp, smp, found[0], cell.home_q)
-            reach = ~np.isnan(q).any(axis=1)
-            table = constraints.margin_table(robot, np.where(reach[:, None], q, 0.0)) if reach.any() else None
-            fails, _ = _check(pm, robot, settings, q, table, weld_mask=np.ones(n, dtype=bool), scene=scene, near=near)
-            out.extend(fails)
+            attempt = _solved_and_checked(pm, cell, checks, found[0], cell.home_q, 0.0, timer, scene, near,
+                                          weld_mask=np.ones(n, dtype=bool))
+            out.extend(attempt.failures)
     if not out:
-        out.append(_configuration_failure(
-            pm.locate(0), "no configuration",
-            "no single robot configuration covers the whole path without a flip: "
-            "split the path, allow the torch to turn, or move the work object"))
+        out.append(configuration.none_found(pm.locate(0)))
     return out
 
 
-def _air_speeds(pm, robot, q: np.ndarray, ratio: np.ndarray, settings) -> tuple[tuple, tuple]:
+def _air_speeds(pm, robot, q: np.ndarray, ratio: np.ndarray, checks: ConstraintSet, settings) -> tuple[tuple, tuple]:
     """Per piece (TCP speed, TCP acceleration cap). Approach and escape run at most at the label
     speed: slower where the joints could not follow, and with a TCP acceleration the joints can give
     (qdd = q'(s) a + q''(s) v^2, both kept in limits). Welds and reorientations keep theirs."""
@@ -634,8 +720,9 @@ def _air_speeds(pm, robot, q: np.ndarray, ratio: np.ndarray, settings) -> tuple[
             continue
         mask = pm.piece_samples(j)
         worst = float(ratio[mask].max())
-        if worst > settings.max_joint_speed_ratio:
-            speed *= settings.max_joint_speed_ratio / worst
+        allowed = checks.one(Role.JOINT_RATE).si
+        if worst > allowed:
+            speed *= allowed / worst
         qs, ss = q[mask], pc.s
         if len(ss) >= 3:
             gradient = _gradient_along(ss)

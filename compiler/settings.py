@@ -81,27 +81,17 @@ class PlanSettings:
         """The SI threshold of the constraint `name` (compiler/constraints/)."""
         return self.thresholds[name]
 
-    # the thresholds the search and the slow-down read by name
-    @property
-    def wrist_rad(self) -> float:
-        return self.thresholds["wrist"]
-
-    @property
-    def shoulder_m(self) -> float:
-        return self.thresholds["shoulder"]
-
-    @property
-    def elbow_rad(self) -> float:
-        return self.thresholds["elbow"]
-
-    @property
-    def sigma_min(self) -> float:
-        return self.thresholds["sigma_min"]
-
+    # the two thresholds the sampling planner and the search read, asked of the table by role
     @property
     def joint_limit_margin_rad(self) -> float:
-        return self.thresholds["joint_limit"]
+        """The room kept from the joint limits: the threshold of the `Role.JOINT_RANGE` constraint."""
+        from compiler.constraints import Role, bind
+
+        return bind(self).one(Role.JOINT_RANGE).si
 
     @property
     def max_joint_speed_ratio(self) -> float:
-        return self.thresholds["joint_speed"]
+        """The share of the joint speed limits a path's TCP speed may ask: the `Role.JOINT_RATE` constraint's."""
+        from compiler.constraints import Role, bind
+
+        return bind(self).one(Role.JOINT_RATE).si

@@ -14,6 +14,7 @@ import numpy as np
 
 from compiler import constraints
 from compiler.bodies import clearances, place_frames
+from compiler.motions import home_pose
 from compiler.program import Target
 from compiler.records import Failure, Location
 
@@ -32,6 +33,51 @@ class Transit:
     how: str  # "direct", "over the part", "sampling planner"
 
 
+@dataclass(frozen=True, eq=False)
+class JointMoveEnds:
+    """The two ends of one planner-made joint move, in words, and the path it goes to (None: home)."""
+
+    start: Target
+    end: Target
+    what: str  # "from home to path 1", "from path 3 to home"
+    path: int | None  # 1-based number of the path it goes to
+
+
+def joint_move_ends(cell, paths, solutions) -> list[JointMoveEnds]:
+    """The planner-made joint moves in order: home to the first path, each path's end to the next
+    one's start, the last end to home."""
+    home = Target(home_pose(cell.robot, cell), np.asarray(cell.home_q, dtype=float))
+    out, before, what = [], home, "from home"
+    for pm, solution in zip(paths, solutions):
+        start = Target(solution.poses[0], solution.q[0])
+        out.append(JointMoveEnds(before, start, f"{what} to path {pm.index + 1}", pm.index + 1))
+        before, what = Target(solution.poses[-1], solution.q[-1]), f"from path {pm.index + 1}"
+    out.append(JointMoveEnds(before, home, f"{what} to home", None))
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class TooClose:
+    """Where joint vectors come closer than a clearance threshold: the clearance constraint (bound to
+    its threshold), the closest value and the threshold in mm, and the pair of bodies."""
+
+    check: object  # compiler.constraints.Bound of a ClearanceConstraint
+    value_mm: float
+    threshold_mm: float
+    pair: str
+
+
+def too_close(scene, q: np.ndarray) -> TooClose | None:
+    """The first body kind (in the table's order of their constraints) whose clearance falls below its threshold at some
+    sample of q (M, 6), at its closest sample; None when every sample keeps every clearance."""
+    c = clearances(scene, q, np.zeros(len(q), dtype=bool))
+    for kind in scene.in_table_order:
+        k = int(np.argmin(c.values[kind]))
+        if c.values[kind][k] < c.thresholds[kind]:
+            return TooClose(scene.checks[kind], c.values[kind][k] * 1e3, c.thresholds[kind] * 1e3, c.pairs[kind][k])
+    return None
+
+
 def joint_line(q_a: np.ndarray, q_b: np.ndarray) -> np.ndarray:
     """Samples (M, 6) of the straight joint-space move q_a -> q_b, no joint stepping more than STEP_RAD."""
     steps = max(1, int(math.ceil(float(np.abs(q_b - q_a).max()) / STEP_RAD)))
@@ -40,15 +86,12 @@ def joint_line(q_a: np.ndarray, q_b: np.ndarray) -> np.ndarray:
 
 
 def _worst(cell, scene, q: np.ndarray):
-    """(False, ...) when every sample keeps both clearances, else (True, value mm, threshold mm, pair, which)."""
-    settings = cell.settings
-    c = clearances(scene, q, np.zeros(len(q), dtype=bool))
-    for check, values, pairs in (("torch_clearance", c.torch, c.torch_pair), ("link_clearance", c.links, c.links_pair)):
-        threshold = settings.threshold(check)
-        k = int(np.argmin(values))
-        if values[k] < threshold:
-            return True, values[k] * 1e3, threshold * 1e3, pairs[k], check
-    return (False,)
+    """`too_close` in the tuple form `_sampling_planner` reads: (False,) when every sample keeps every
+    clearance, else (True, value mm, threshold mm, pair, check name). Only for that reader."""
+    found = too_close(scene, q)
+    if found is None:
+        return (False,)
+    return True, found.value_mm, found.threshold_mm, found.pair, found.check.name
 
 
 COARSE_RAD = math.radians(2.0)  # first look along a joint move; stretches that might collide are halved
@@ -63,7 +106,7 @@ def _measure(cell, scene, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     not move it): what `_travel` needs. The link frames are worked out once for both."""
     frames = scene.robot.link_frames(q)  # (M, 8, 4, 4)
     a, b = place_frames(frames, scene.bodies)
-    margin = clearances(scene, q, np.zeros(len(q), dtype=bool), placed=(a, b)).margin(cell.settings)
+    margin = clearances(scene, q, np.zeros(len(q), dtype=bool), placed=(a, b)).margin()
     origins = frames[:, 1:7, :3, 3]  # (M, 6, 3): a point on each joint axis
     body_frames = np.array([body.frame for body in scene.bodies])
     ends = np.concatenate([a, b], axis=1)  # (M, 2B, 3)
@@ -330,24 +373,25 @@ def _shortcut(cell, scene, chain: list[np.ndarray]) -> list[np.ndarray] | None:
     return out
 
 
-def plan_transits(cell, scene, program, ends: list[tuple[Target, Target, str, int | None]]) -> tuple[list, list]:
-    """A `Transit` for every planner-made joint move (start, end, what, path number), or failures."""
+def plan_transits(cell, scene, program, ends: list[JointMoveEnds]) -> tuple[list, list]:
+    """A `Transit` for every planner-made joint move, or None and a failure where none is found."""
     transits, failures = [], []
     if scene is None:
         return [Transit((), "direct") for _ in ends], failures
-    direct = _lines_collide(cell, scene, [(start.q, end.q) for start, end, _, _ in ends])
-    for (start, end, what, path), collides in zip(ends, direct):
-        found = route(cell, scene, program, start, end, direct_collides=bool(collides))
+    direct = _lines_collide(cell, scene, [(move.start.q, move.end.q) for move in ends])
+    for move, collides in zip(ends, direct):
+        found = route(cell, scene, program, move.start, move.end, direct_collides=bool(collides))
         if found is not None:
             transits.append(found)
             continue
-        _, value, threshold, pair, check = _worst(cell, scene, joint_line(start.q, end.q))
+        worst = too_close(scene, joint_line(move.start.q, move.end.q))
         extra = "" if sampling_planner_available() else \
             "; the sampling planner would try more: pip install 'cad2robot[planning]'"
-        location = Location(path, None, "transit", None, None, None, f"{program.source_file}, joint move {what}")
-        text = (f"{constraints.by_name(check).what} is {value:.3g} mm, below the threshold {threshold:.3g} mm "
-                f"({pair}) and no detour over the part was found")
-        failures.append(Failure.at(location, check, value, threshold, constraints.message(
+        location = Location(move.path, None, "transit", None, None, None,
+                            f"{program.source_file}, joint move {move.what}")
+        text = (f"{worst.check.constraint.what} is {worst.value_mm:.3g} mm, below the threshold "
+                f"{worst.threshold_mm:.3g} mm ({worst.pair}) and no detour over the part was found")
+        failures.append(Failure.at(location, worst.check.name, worst.value_mm, worst.threshold_mm, constraints.message(
             location, "", None, None, "", "move the work object or the fixture, raise home, or lower "
             "[collision] detour_height_mm" + extra, text=text)))
         transits.append(None)

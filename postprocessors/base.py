@@ -78,6 +78,21 @@ def _value_key(joint: bool, target: Target):
     return joint, pose.shape, (pose + 0.0).tobytes(), q.shape, (q + 0.0).tobytes()  # + 0.0: -0.0 -> 0.0
 
 
+
+def refuse_unchecked(planned) -> None:
+    """Fail closed: only a `PlannedProgram` whose every check held becomes a program (a `FailedPlan`,
+    or anything else, is refused here, whoever calls the emitter)."""
+    if not isinstance(planned, PlannedProgram):
+        failures = getattr(planned, "failures", None)
+        if failures is not None and getattr(planned, "report", None) is not None:
+            raise EmitError(f"{planned.source_file}: the plan failed {len(failures)} check(s) at the "
+                            f"{planned.stopped_at}; no program can be made from a failed plan",
+                            hint="run `cad2robot check` for the list")
+        raise EmitError("only a planned program can be emitted", hint="run the planner first")
+    if not planned.report.planned or planned.report.failures:
+        raise EmitError(f"{planned.source_file}: the plan failed {len(planned.report.failures)} check(s); "
+                        "no program can be made from it", hint="run `cad2robot check` for the list")
+
 class Emitter:
     """Base of every target. `Emitter.emit(planned, simulate=...)` returns {file name: bytes}.
 
@@ -134,12 +149,12 @@ class Emitter:
     @classmethod
     def emit(cls, planned: PlannedProgram, *, simulate: bool = False, name: str | None = None,
              main: bool = False) -> dict[str, bytes]:
+        refuse_unchecked(planned)
         return cls(planned, simulate=simulate, name=name, main=main).files()
 
     def __init__(self, planned: PlannedProgram, *, simulate: bool = False, name: str | None = None,
                  main: bool = False) -> None:
-        if not isinstance(planned, PlannedProgram):
-            raise EmitError("only a planned program can be emitted (run the planner first)")
+        refuse_unchecked(planned)
         self.planned = planned
         self.simulate = simulate
         self.main = main

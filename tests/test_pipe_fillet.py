@@ -153,8 +153,8 @@ def test_the_turn_search_does_not_take_axis_1_round_through_180_deg():
     side = (np.linalg.inv(cell.wobj) @ [0.0, 0.0, 0.0, 1.0])[:3]
     model = build_path(0, program.paths[0], program, cell.settings, side)
     score = constraints.score_function(cell.robot, cell.settings, cap=search.SCORE_CAP)
-    found = search.knot_search(model.samples, cell.settings)
-    search.solve_knots(cell.robot, cell.wobj, cell.tool.tcp, [found], score)
+    (found,) = search.solve_knots(cell.robot, cell.wobj, cell.tool.tcp, [search.knot_search(model.samples, cell.settings)],
+                                  score)
     offered = search.candidates(cell.robot, cell.wobj, cell.tool.tcp, model.samples, cell.settings, score, search=found)
     assert offered
     for cand in offered:

@@ -60,8 +60,7 @@ def test_solved_search_gives_the_candidates_of_a_fresh_one():
     score = score_function(robot, settings)
     program = scattered_seams(3, seed=11)
     builds = [build_path(i, p, program, settings, np.zeros(3)) for i, p in enumerate(program.paths)]
-    searches = [knot_search(b.samples, settings) for b in builds]
-    solve_knots(robot, cell.wobj, cell.tool.tcp, searches, score)
+    searches = solve_knots(robot, cell.wobj, cell.tool.tcp, [knot_search(b.samples, settings) for b in builds], score)
     for build, search in zip(builds, searches):
         fresh = candidates(robot, cell.wobj, cell.tool.tcp, build.samples, settings, score)
         shared = candidates(robot, cell.wobj, cell.tool.tcp, build.samples, settings, score, search=search)
@@ -82,8 +81,8 @@ def test_turn_search_of_many_paths_at_once_is_each_paths_own(strict):
     score = score_function(robot, settings)
     program = scattered_seams(14, seed=5)
     builds = [build_path(i, p, program, settings, np.zeros(3)) for i, p in enumerate(program.paths)]
-    searches = [knot_search(b.samples, settings) for b in builds]
-    solve_knots(robot, cell.wobj, cell.tool.tcp, searches, score, strict=strict)
+    searches = solve_knots(robot, cell.wobj, cell.tool.tcp, [knot_search(b.samples, settings) for b in builds], score,
+                           strict=strict)
     shapes = [s.score.shape for s in searches]
     assert max(shapes.count(x) for x in shapes) > 1, "some paths share a shape: they are searched stacked"
     assert len(set(shapes)) > 1, "and some do not"
@@ -170,7 +169,7 @@ def test_report_columns_of_all_rows_at_once_are_each_rows_own():
         rows = [np.arange(a, b) for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [n]]))]
         got = _columns_of_rows(columns, values, rows)
         for c, v in zip(columns, values):
-            for (value, worst), idx in zip(got[c.name], rows):
+            for (value, worst), idx in zip(got[c], rows):
                 part = v[idx]
                 if np.isnan(part).all():
                     assert (value, worst) == (None, None)

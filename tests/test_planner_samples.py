@@ -29,7 +29,7 @@ def test_sample_plans_green_in_the_default_cell(robot_name, name):
     assert len(drawn) == sum(len(p.segments) for p in program.paths)
     s = cell.settings
     for seg in drawn:
-        assert seg["min_wrist_margin_deg"] >= s.wrist_rad * 180 / 3.141592653589793 - 1e-9
+        assert seg["min_wrist_margin_deg"] >= s.threshold("wrist") * 180 / 3.141592653589793 - 1e-9
         assert seg["max_joint_speed_ratio"] <= s.max_joint_speed_ratio + 1e-9
     # weld time: the time the trajectory spends with the arc on (one 4 ms step per weld run either way)
     traj = planned.trajectory

@@ -381,7 +381,7 @@ def test_tube_vertices_are_one_radius_from_each_piece():
 
 def test_margin_markers_where_a_margin_is_within_150_percent_of_its_threshold():
     bent = handmade_plan(q5_dip_deg=12.0)  # the wrist threshold of the default cell is 10 deg
-    assert bent.cell.settings.wrist_rad == pytest.approx(np.radians(10.0))
+    assert bent.cell.settings.threshold("wrist") == pytest.approx(np.radians(10.0))
     sc = preview.build_scene(bent)
     wrist = [a for a in sc.alerts if a.check == "wrist"]
     assert len(wrist) == 1

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from compiler import constraints
-from compiler.constraints import PathContext, TrajectoryContext
+from compiler.constraints import MarginTable, PathContext, TrajectoryContext
 from compiler.records import Location
 from compiler.robots import get_robot
 from compiler.settings import PlanSettings
@@ -80,7 +80,7 @@ def _margin_context(robot, settings, key: str, values: np.ndarray) -> PathContex
     table = {k: np.full(n, v) for k, v in far.items()}
     table[key] = np.asarray(values, float)
     return PathContext(robot, settings, np.zeros((n, 6)), np.arange(n, dtype=float), np.full(n, 0.01),
-                       np.ones(n, bool), margins=table)
+                       np.ones(n, bool), margins=MarginTable(**table))
 
 
 MARGINS = ["wrist", "shoulder", "elbow", "sigma_min", "joint_limit"]

@@ -9,25 +9,70 @@ from __future__ import annotations
 
 import importlib
 import pkgutil
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
+from enum import Enum
+from types import MappingProxyType
+from typing import Mapping
 
 import numpy as np
 
 from compiler.records import AxisReading, Failure, Location
 from compiler.settings import PlanSettings, Threshold
 
-# stages: what a constraint's values are computed from
-FRAMES = "frames"  # the torch frames of a path, before any joint solution (per path sample)
-PATH = "path"  # a path's joint solution (per path sample)
-TRAJECTORY = "trajectory"  # the timed trajectory (per time step)
+class Stage(str, Enum):
+    """What a constraint's values are computed from (a str, so it also reads as its old plain name)."""
+
+    FRAMES = "frames"  # the torch frames of a path, before any joint solution (per path sample)
+    SEARCH = "search"  # the configuration search itself: no branch covers a path (said by the search, per path)
+    PATH = "path"  # a path's joint solution (per path sample)
+    TRAJECTORY = "trajectory"  # the timed trajectory (per time step)
+
+
+class Sense(str, Enum):
+    """Which side of the threshold fails: MIN, a value below it (margins); MAX, above it (ratios)."""
+
+    MIN = "min"
+    MAX = "max"
+
+
+FRAMES, SEARCH, PATH, TRAJECTORY = Stage.FRAMES, Stage.SEARCH, Stage.PATH, Stage.TRAJECTORY
+
+
+class Role(Enum):
+    """What the planner asks a constraint for, besides checking it: the search, the transits, the
+    collision scene and the report find their constraints by role, never by name."""
+
+    SCORED = "scored"  # the configuration search maximises value / threshold (the margins)
+    NAMED_SINGULARITY = "named singularity"  # the reason the search gives where a branch gives out at its edge
+    JOINT_RANGE = "joint range"  # the room kept from the joint limits (wrist unwrapping, the sampling planner)
+    JOINT_RATE = "joint rate"  # the joint speed a path's TCP speed needs: the search's moves, the air slow-down
+    CLEARANCE = "clearance"  # a collision clearance of one body kind (`ClearanceConstraint.body_kind`)
+    REACH = "reach"  # the chosen configuration exists at every sample
+    CONFIGURATION = "configuration"  # one configuration covers the whole path
+
+
+@dataclass(frozen=True, eq=False)
+class MarginTable:
+    """The margins of `compiler.margins` per sample (N,), a per-axis joint-limit distance reduced to its minimum."""
+
+    wrist_deg: np.ndarray
+    shoulder_mm: np.ndarray
+    elbow_deg: np.ndarray
+    sigma_min: np.ndarray
+    joint_limit_deg: np.ndarray
+
+    def part(self, start: int, stop: int) -> "MarginTable":
+        """The samples start..stop-1 (one path of a batch tabled together)."""
+        return MarginTable(*(getattr(self, f.name)[start:stop] for f in fields(self)))
 
 
 @dataclass(eq=False)
 class PathContext:
     """What the path-stage constraints read: one path's joint solution and its samples.
 
-    `margins` is the margin table of `compiler.margins` (reduced per sample), made once and shared
-    by the margin constraints; `reachable` marks samples where the branch exists (q not NaN).
+    `margins` is the margin table (reduced per sample), made once and shared by the margin
+    constraints; `reachable` marks samples where the branch exists (q not NaN). `measured`: the
+    scene's clearances at these very q when they were measured already (with a batch).
     """
 
     robot: object
@@ -36,13 +81,14 @@ class PathContext:
     s: np.ndarray  # (N,) path parameter
     speed: np.ndarray  # (N,) TCP speed the sample is driven at
     weld_mask: np.ndarray  # (N,) arc on
-    margins: dict | None = None
+    margins: MarginTable | None = None
     scene: object | None = None  # compiler.bodies.CollisionScene (None: collision not checked)
     near_seam: np.ndarray | None = None  # (N,) where the torch's exempt tip may touch the work
     # the samples run in order along one motion: clearances well above the threshold may be bounds
     sequence: bool = True
+    poses: np.ndarray | None = None  # (N, 4, 4) TCP poses in the work object, when known
+    measured: object | None = None  # compiler.bodies.Clearances at these q, when measured already
     reachable: np.ndarray = field(init=False)
-    cache: dict = field(init=False, default_factory=dict)  # values several constraints share
 
     def __post_init__(self) -> None:
         self.reachable = ~np.isnan(self.q).any(axis=1)
@@ -54,15 +100,15 @@ class PathContext:
         return np.where(self.reachable[:, None], self.q, 0.0)
 
     def clearances(self):
-        """The collision scene's clearances at every sample (computed once, shared)."""
-        if "clearances" not in self.cache:
+        """The collision scene's clearances at every sample (measured once, shared by the clearance checks)."""
+        if self.measured is None:
             from compiler.bodies import clearances
 
             near = self.weld_mask if self.near_seam is None else self.near_seam
             # the samples of one path in order: the sequence query may skip what is provably clear
-            self.cache["clearances"] = clearances(self.scene, self.q_or_zero, near,
-                                                  sequence=sequence_threshold(self.settings) if self.sequence else None)
-        return self.cache["clearances"]
+            self.measured = clearances(self.scene, self.q_or_zero, near,
+                                       sequence=self.scene.sequence_threshold if self.sequence else None)
+        return self.measured
 
 
 @dataclass(eq=False)
@@ -86,33 +132,38 @@ class TrajectoryContext:
 class Constraint:
     """One check on every sample. Subclasses set the attributes and `values` (and may override more).
 
-    `sense` "min": a value below the threshold fails (margins); "max": above it fails (ratios).
+    `sense` MIN: a value below the threshold fails (margins); MAX: above it fails (ratios).
     Thresholds and values are in `unit` (deg, mm, "" or "ratio"): SI x `per_si`.
     """
 
     name = ""  # check name in failures and the key of its threshold in PlanSettings.thresholds
     order = 100  # place in the table: failures, report columns and `check`'s table follow it
-    stage = PATH
+    stage = Stage.PATH
+    roles: frozenset[Role] = frozenset()  # what else the planner asks it for (`Role`)
     what = ""  # in the failure text: "<what> is 3.2 deg, below the threshold 5 deg"
     hint = ""  # what to do, in the failure text
     unit = ""
-    sense = "min"
+    sense = Sense.MIN
     per_si = 1.0  # SI threshold -> unit (1 / DEG for degrees)
     setting: Threshold | None = None  # its [thresholds] key in the cell file; None: a fixed threshold
-    fixed_threshold: float | None = None  # the threshold (in `unit`) when it has no cell key
+    fixed_threshold: float | None = None  # the threshold (in `unit`) when it has no cell key (None: none at all)
     report_key: str | None = None  # column in report.json segments (min or max over the segment)
     report_digits = 3
     table: tuple[str, str, float] | None = None  # (header, format, scale) of its column in `check`'s table
     marker = False  # the preview marks samples within 150 % of the threshold
     marker_on_joint_moves = False  # ... also on joint moves (else only on Cartesian motions)
-    scored = False  # the configuration search maximises value / threshold (margins)
-    tolerance = 0.0  # a "max" value fails above threshold + tolerance
+    tolerance = 0.0  # a MAX value fails above threshold + tolerance
     detail_key: str | None = None  # report column naming what the worst sample is about (e.g. the closest pair)
     reading: tuple[str, str] | None = None  # (quantity, unit) of the axis a failure names (`readings`)
 
-    def threshold(self, settings: PlanSettings) -> float:
+    @property
+    def scored(self) -> bool:
+        """The configuration search maximises value / threshold (`Role.SCORED`)."""
+        return Role.SCORED in self.roles
+
+    def threshold(self, settings: PlanSettings) -> float | None:
         if self.setting is None:
-            return float(self.fixed_threshold)
+            return None if self.fixed_threshold is None else float(self.fixed_threshold)
         return settings.threshold(self.name) * self.per_si
 
     def values(self, ctx) -> np.ndarray:
@@ -127,13 +178,13 @@ class Constraint:
         return True
 
     def violations(self, ctx, values: np.ndarray, threshold: float) -> np.ndarray:
-        bad = values < threshold if self.sense == "min" else values > threshold + self.tolerance
+        bad = values < threshold if self.sense == Sense.MIN else values > threshold + self.tolerance
         mask = self.applies(ctx)
         return bad if mask is None else bad & mask
 
     def worst(self, values: np.ndarray, a: int, b: int) -> int:
         part = values[a:b]
-        return a + int(np.nanargmin(part) if self.sense == "min" else np.argmax(part))
+        return a + int(np.nanargmin(part) if self.sense == Sense.MIN else np.argmax(part))
 
     def details(self, ctx) -> tuple[str, ...] | None:
         """Per sample, what the value is about (e.g. "torch neck / layer WEB"); None when nothing to say."""
@@ -151,9 +202,11 @@ class Constraint:
                           message(location, self.what, value, threshold, self.unit, hint, sense=self.sense, axis=axis),
                           unit=self.unit, axis=axis, sample=sample)
 
-    def check(self, ctx, locate, groups=None) -> tuple[list[Failure], np.ndarray]:
-        """(failures, values): one failure per stretch of failing samples (split where `groups` changes)."""
-        threshold = self.threshold(ctx.settings)
+    def check(self, ctx, locate, groups=None, threshold=None) -> tuple[list[Failure], np.ndarray]:
+        """(failures, values): one failure per stretch of failing samples (split where `groups` changes).
+
+        `threshold` in `unit`, as bound (`Bound`); None: the cell's, from the context's settings."""
+        threshold = self.threshold(ctx.settings) if threshold is None else threshold
         values = self.values(ctx)
         with np.errstate(invalid="ignore"):
             bad = self.violations(ctx, values, threshold)
@@ -172,51 +225,60 @@ class Constraint:
         return out, values
 
     def reduce(self, values: np.ndarray) -> float:
-        """The segment's report value: the smallest (min sense) or largest (max sense) of its samples."""
-        return float(np.nanmin(values) if self.sense == "min" else values.max())
+        """The segment's report value: the smallest (MIN sense) or largest (MAX sense) of its samples."""
+        return float(np.nanmin(values) if self.sense == Sense.MIN else values.max())
 
 
 class MarginConstraint(Constraint):
     """A singularity or limit margin of `compiler.margins`, read from the shared margin table."""
 
-    margin_key = ""  # key in margin_table()
+    margin_key = ""  # the MarginTable field it reads
     marker = True
-    scored = True
+    roles = frozenset({Role.SCORED})
 
     def values(self, ctx: PathContext) -> np.ndarray:
         if ctx.margins is None:
             return np.full(len(ctx.q), np.nan)
-        return np.where(ctx.reachable, ctx.margins[self.margin_key], np.nan)
+        return np.where(ctx.reachable, getattr(ctx.margins, self.margin_key), np.nan)
 
     def applies(self, ctx: PathContext) -> np.ndarray:
         return ctx.reachable
 
+    def passed_singularity(self, location: Location, value: float, threshold: float) -> Failure:
+        """What the search says where a branch gives out and this margin is below its threshold at the
+        branch's last sample: the path passes the singularity (`Role.NAMED_SINGULARITY`)."""
+        return Failure.at(location, self.name, value, threshold, message(
+            location, self.what, value, threshold, self.unit,
+            self.hint + "; the path passes the singularity and would need a configuration change there"))
+
 
 class ClearanceConstraint(Constraint):
-    """A collision clearance of the plan's collision scene (compiler/bodies.py), in mm: `which` is the
-    Clearances field ("torch" or "links") it reads, with its closest pair as the detail."""
+    """A collision clearance of the plan's collision scene (compiler/bodies.py), in mm, of the bodies of
+    one kind (`body_kind`, a `compiler.bodies.BodyKind`: which bodies, measured against what), with
+    its closest pair as the detail. The scene is built from the body kinds of the table's clearances."""
 
-    which = ""
+    body_kind = None  # compiler.bodies.BodyKind
     unit = "mm"
     per_si = 1000.0  # m -> mm
     report_digits = 1
     marker = True
+    roles = frozenset({Role.CLEARANCE})
 
     def applies_to(self, ctx) -> bool:
         return ctx.scene is not None
 
     def values(self, ctx) -> np.ndarray:
-        return np.where(ctx.reachable, getattr(ctx.clearances(), self.which) * self.per_si, np.nan)
+        return np.where(ctx.reachable, ctx.clearances().of(self.body_kind) * self.per_si, np.nan)
 
     def details(self, ctx):
-        return getattr(ctx.clearances(), f"{self.which}_pair")
+        return ctx.clearances().pairs_of(self.body_kind)
 
     def applies(self, ctx) -> np.ndarray:
         return ctx.reachable
 
 
 def message(location: Location | None, what: str, value, threshold, unit: str, hint: str, text: str | None = None,
-            sense: str = "min", axis: AxisReading | None = None) -> str:
+            sense: Sense = Sense.MIN, axis: AxisReading | None = None) -> str:
     """A failure's one line: where, what (value against threshold, or `text`; the axis it is about), and what to do."""
     if text is None:
         u = f" {unit}" if unit and unit != "ratio" else ""
@@ -224,7 +286,7 @@ def message(location: Location | None, what: str, value, threshold, unit: str, h
             text = f"{what} out of reach"
         elif unit == "ratio":
             text = f"{what} is {value * 100:.0f}%, above the allowed {threshold * 100:.0f}%"
-        elif sense == "max":
+        elif sense == Sense.MAX:
             text = f"{what} is {value:.3g}{u}, above the allowed {threshold:.3g}{u}"
         else:
             text = f"{what} is {value:.3g}{u}, below the threshold {threshold:.3g}{u}"
@@ -232,12 +294,6 @@ def message(location: Location | None, what: str, value, threshold, unit: str, h
         text = f"{text}: {axis.text()}"
     where = location.where if location is not None else ""
     return f"{where}: {text} ({hint})" if where else f"{text} ({hint})"
-
-
-def sequence_threshold(settings: PlanSettings) -> float:
-    """m: clearances the sequence query measures exactly (the largest clearance threshold); above it
-    a value may be a lower bound."""
-    return max(settings.threshold("torch_clearance"), settings.threshold("link_clearance"))
 
 
 def runs(mask: np.ndarray, groups=None) -> list[tuple[int, int]]:
@@ -255,16 +311,16 @@ def runs(mask: np.ndarray, groups=None) -> list[tuple[int, int]]:
     return split
 
 
-def margin_table(robot, q: np.ndarray, sigma_floor=None, sigma_runs=None) -> dict:
-    """margins(robot, q) with every entry (N,) (a per-axis joint-limit distance reduced to its minimum)."""
+def margin_table(robot, q: np.ndarray, sigma_floor=None, sigma_runs=None) -> MarginTable:
+    """margins(robot, q) as a MarginTable, every field (N,) (the per-axis joint-limit distance reduced to its minimum)."""
     from compiler.margins import margins
 
     table = margins(robot, q, sigma_floor=sigma_floor, sigma_runs=sigma_runs)
     out = {}
-    for key in ("wrist_deg", "shoulder_mm", "elbow_deg", "sigma_min", "joint_limit_deg"):
-        value = np.asarray(table[key], dtype=float)
-        out[key] = value.min(axis=-1) if value.ndim == 2 else value
-    return out
+    for f in fields(MarginTable):
+        value = np.asarray(table[f.name], dtype=float)
+        out[f.name] = value.min(axis=-1) if value.ndim == 2 else value
+    return MarginTable(**out)
 
 
 def _discover() -> tuple[Constraint, ...]:
@@ -285,29 +341,148 @@ def _discover() -> tuple[Constraint, ...]:
 CONSTRAINTS: tuple[Constraint, ...] = _discover()
 
 
-def stage(name: str) -> tuple[Constraint, ...]:
-    """The constraints of one stage (FRAMES, PATH, TRAJECTORY), in table order."""
-    return tuple(c for c in CONSTRAINTS if c.stage == name)
+def stage(which: Stage) -> tuple[Constraint, ...]:
+    """The constraints of one stage (FRAMES, SEARCH, PATH, TRAJECTORY), in table order."""
+    return tuple(c for c in CONSTRAINTS if c.stage == which)
 
 
 def by_name(name: str) -> Constraint:
+    """The constraint a failure names (`Failure.check`): for code that holds a name read from a record."""
     for c in CONSTRAINTS:
         if c.name == name:
             return c
     raise KeyError(name)
 
 
-def check_path(ctx: PathContext, locate, groups=None) -> tuple[list[Failure], dict]:
-    """Every path-stage constraint on every sample of one path: (failures in table order, values by name)."""
-    failures, values = [], {}
-    for constraint in stage(PATH):
-        if not constraint.applies_to(ctx):
-            continue
-        found, values[constraint.name] = constraint.check(ctx, locate, groups)
-        if constraint.detail_key is not None:
-            values[constraint.detail_key] = constraint.details(ctx)
-        failures.extend(found)
-    return failures, values
+# --------------------------------------------------------------------------- bound to a cell
+
+
+@dataclass(frozen=True, eq=False)
+class Bound:
+    """A constraint bound to its threshold from the cell, the way toppra's algorithm receives its
+    constraint objects with their limits: what the planner checks and asks by role."""
+
+    constraint: Constraint
+    threshold: float | None  # in the constraint's unit; None for the checks without one (reach, configuration)
+    si: float | None  # the same in SI (m, rad, ratio), as the cell loader converted it
+
+    @property
+    def name(self) -> str:
+        return self.constraint.name
+
+    def has(self, role: Role) -> bool:
+        return role in self.constraint.roles
+
+    def check(self, ctx, locate, groups=None) -> tuple[list[Failure], np.ndarray]:
+        return self.constraint.check(ctx, locate, groups, threshold=self.threshold)
+
+
+@dataclass(frozen=True, eq=False)
+class CheckedValues:
+    """A path's values per sample of every path-stage constraint that ran (in its unit), and for those
+    with a detail (the clearances' closest pair) what each sample's value is about. Asked by constraint."""
+
+    values: Mapping[Constraint, np.ndarray] = field(default_factory=lambda: MappingProxyType({}))
+    details: Mapping[Constraint, object] = field(default_factory=lambda: MappingProxyType({}))
+
+    def __contains__(self, constraint) -> bool:
+        return _plain(constraint) in self.values
+
+    def of(self, constraint) -> np.ndarray:
+        return self.values[_plain(constraint)]
+
+    def detail_of(self, constraint):
+        return self.details[_plain(constraint)]
+
+    def scaled(self, constraint, factor: np.ndarray) -> "CheckedValues":
+        """The same values, `constraint`'s multiplied by `factor` per sample (when it ran)."""
+        c = _plain(constraint)
+        if c not in self.values:
+            return self
+        values = dict(self.values)
+        values[c] = values[c] * factor
+        return CheckedValues(MappingProxyType(values), self.details)
+
+
+def _plain(constraint) -> Constraint:
+    return constraint.constraint if isinstance(constraint, Bound) else constraint
+
+
+@dataclass(frozen=True, eq=False)
+class ConstraintSet:
+    """Every constraint of the table bound to one cell's thresholds, in table order: the list `plan()`
+    works on. Stages, roles and the clearances are asked of it; nothing looks a check up by its name."""
+
+    bound: tuple[Bound, ...]
+
+    def stage(self, which: Stage) -> tuple[Bound, ...]:
+        return tuple(b for b in self.bound if b.constraint.stage == which)
+
+    def having(self, role: Role) -> tuple[Bound, ...]:
+        return tuple(b for b in self.bound if b.has(role))
+
+    def one(self, role: Role) -> Bound | None:
+        """The constraint of a role that has one at most (reach, joint range, joint rate ...), None when the table has none."""
+        found = self.having(role)
+        if len(found) > 1:
+            raise RuntimeError(f"more than one constraint with the role {role.value}: {[b.name for b in found]}")
+        return found[0] if found else None
+
+    def checking(self, check: str) -> Bound | None:
+        """The bound constraint a failure record names (`Failure.check`), None for one the table does not have."""
+        return next((b for b in self.bound if b.name == check), None)
+
+    @property
+    def clearances(self) -> tuple[Bound, ...]:
+        return self.having(Role.CLEARANCE)
+
+    @property
+    def sigma_floor(self) -> float:
+        """The sigma_min threshold: the values below it (and each run's least) are all a path's checks need."""
+        return next(b.threshold for b in self.having(Role.SCORED) if b.constraint.margin_key == "sigma_min")
+
+    def margin_table(self, robot, q: np.ndarray, runs: np.ndarray | None = None) -> MarginTable:
+        """The margin table of joint vectors q (N, 6); with `runs` (N,) (the check groups, -1: skip) sigma_min
+        exactly only where a path's checks and report need it (each run's least and every value below its threshold)."""
+        return margin_table(robot, q, sigma_runs=None if runs is None else (runs, self.sigma_floor))
+
+    def check_path(self, ctx: PathContext, locate, groups=None) -> tuple[list[Failure], CheckedValues]:
+        """Every path-stage constraint on every sample of one path: (failures in table order, the values)."""
+        failures, values, details = [], {}, {}
+        for bound in self.stage(Stage.PATH):
+            if not bound.constraint.applies_to(ctx):
+                continue
+            found, values[bound.constraint] = bound.check(ctx, locate, groups)
+            if bound.constraint.detail_key is not None:
+                details[bound.constraint] = bound.constraint.details(ctx)
+            failures.extend(found)
+        return failures, CheckedValues(MappingProxyType(values), MappingProxyType(details))
+
+
+_BOUND: dict = {}
+
+
+def bind(settings: PlanSettings) -> ConstraintSet:
+    """The table bound to the thresholds of `settings` (made once per settings object)."""
+    hit = _BOUND.get(id(settings))
+    if hit is not None and hit[0] is settings:
+        return hit[1]
+    out = ConstraintSet(tuple(Bound(c, c.threshold(settings), _si(c, settings)) for c in CONSTRAINTS))
+    if len(_BOUND) >= 64:
+        _BOUND.clear()
+    _BOUND[id(settings)] = (settings, out)
+    return out
+
+
+def _si(constraint: Constraint, settings: PlanSettings) -> float | None:
+    if constraint.setting is not None:
+        return settings.threshold(constraint.name)
+    return None if constraint.fixed_threshold is None else constraint.fixed_threshold / constraint.per_si
+
+
+def check_path(ctx: PathContext, locate, groups=None) -> tuple[list[Failure], CheckedValues]:
+    """`ConstraintSet.check_path` with the thresholds of the context's settings."""
+    return bind(ctx.settings).check_path(ctx, locate, groups)
 
 
 def score_function(robot, settings: PlanSettings, cap: float | None = None):
@@ -317,8 +492,7 @@ def score_function(robot, settings: PlanSettings, cap: float | None = None):
     worked out (by SVD) only where it can be the smallest: where it is certainly above cap and the
     other margins it cannot change the score, which is the same number either way.
     """
-    scored = [c for c in CONSTRAINTS if c.scored]
-    thresholds = {c.margin_key: c.threshold(settings) for c in scored}
+    thresholds = {b.constraint.margin_key: b.threshold for b in bind(settings).having(Role.SCORED)}
 
     def sigma_floor(table: dict) -> np.ndarray:
         floor = np.full(len(table["wrist_deg"]), float(cap))
@@ -334,7 +508,7 @@ def score_function(robot, settings: PlanSettings, cap: float | None = None):
         worst = np.full(len(q), np.inf)
         for key, threshold in thresholds.items():
             if threshold > 0:
-                worst = np.minimum(worst, table[key] / threshold)
+                worst = np.minimum(worst, getattr(table, key) / threshold)
         out = np.where(np.isfinite(worst), worst, 10.0)
         return out if cap is None else np.minimum(out, cap)
 

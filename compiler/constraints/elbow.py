@@ -6,13 +6,14 @@ REFERENCE.md section 3; the margin itself is computed in compiler/margins.py.
 from __future__ import annotations
 
 from cad2robot.core.units import DEG
-from compiler.constraints import MarginConstraint
+from compiler.constraints import MarginConstraint, Role
 from compiler.settings import Field, Threshold
 
 
 class Elbow(MarginConstraint):
     name = "elbow"
     order = 30
+    roles = frozenset({Role.SCORED, Role.NAMED_SINGULARITY})
     margin_key = "elbow_deg"
     what = "elbow margin (forearm from stretched)"
     hint = "move the work object closer to the robot"

@@ -9,13 +9,14 @@ from __future__ import annotations
 import numpy as np
 
 from cad2robot.core.units import DEG, rad_to_deg
-from compiler.constraints import MarginConstraint
+from compiler.constraints import MarginConstraint, Role
 from compiler.settings import Field, Threshold
 
 
 class JointLimit(MarginConstraint):
     name = "joint_limit"
     order = 50
+    roles = frozenset({Role.SCORED, Role.JOINT_RANGE})  # the room the wrist unwrapping keeps from the limits
     margin_key = "joint_limit_deg"
     what = "distance to a joint limit"
     hint = "move the work object, or allow the torch to turn"

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 from cad2robot.core.units import rad_to_deg
-from compiler.constraints import PATH, Constraint
+from compiler.constraints import PATH, Constraint, Role, Sense
 from compiler.settings import Field, Threshold
 
 
@@ -42,7 +42,9 @@ class JointSpeed(Constraint):
     what = "joint speed needed for the TCP speed (share of the limit)"
     hint = "lower the weld speed, or move the work object away from the singular pose"
     unit = "ratio"
-    sense = "max"
+    sense = Sense.MAX
+    # the search rules out moves between knots that need more, and slows approach and escape to it
+    roles = frozenset({Role.JOINT_RATE})
     setting = Threshold("max_joint_speed_ratio", Field("number", 0.01, 1.0), 0.95)
     report_key = "max_joint_speed_ratio"
     report_digits = 4

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 
 from cad2robot.core.units import rad_to_deg
-from compiler.constraints import TRAJECTORY, Constraint
+from compiler.constraints import TRAJECTORY, Constraint, Sense
 
 TRAJECTORY_BLOCK = 8192  # time steps per block: the whole trajectory is tens of MB per array
 
@@ -35,7 +35,7 @@ class JointLimitRatio(Constraint):
     stage = TRAJECTORY
     hint = "lower the label speed, or raise the joint limits in the cell if the robot allows it"
     unit = "ratio"
-    sense = "max"
+    sense = Sense.MAX
     fixed_threshold = 1.0
     tolerance = 1e-3
     derivative = "qd"  # the TrajectoryContext field

@@ -5,6 +5,7 @@ this far from the arm (pairs that touch by construction, the torch's own wrist a
 from __future__ import annotations
 
 from cad2robot.core.units import MM
+from compiler.bodies import LINKS
 from compiler.constraints import PATH, ClearanceConstraint
 from compiler.settings import Field, Threshold
 
@@ -15,7 +16,7 @@ class LinkClearance(ClearanceConstraint):
     stage = PATH
     what = "arm clearance"
     hint = "move the work object or the fixture, change the torch angles, or allow the torch to turn"
-    which = "links"
+    body_kind = LINKS
     setting = Threshold("link_clearance_mm", Field("number", 0.0, 500.0), 10.0, MM, section="collision")
     report_key = "min_link_clearance_mm"
     detail_key = "link_closest"

@@ -6,13 +6,14 @@ REFERENCE.md section 3; the margin itself is computed in compiler/margins.py.
 from __future__ import annotations
 
 from cad2robot.core.units import MM
-from compiler.constraints import MarginConstraint
+from compiler.constraints import MarginConstraint, Role
 from compiler.settings import Field, Threshold
 
 
 class Shoulder(MarginConstraint):
     name = "shoulder"
     order = 20
+    roles = frozenset({Role.SCORED, Role.NAMED_SINGULARITY})
     margin_key = "shoulder_mm"
     what = "shoulder margin (wrist centre to axis 1)"
     hint = "move the work object so the seam does not pass over the robot's base axis"

@@ -6,6 +6,7 @@ The nozzle's tip and the wire may touch the drawing's faces near the seam (compi
 from __future__ import annotations
 
 from cad2robot.core.units import MM
+from compiler.bodies import TORCH
 from compiler.constraints import PATH, ClearanceConstraint
 from compiler.settings import Field, Threshold
 
@@ -17,7 +18,7 @@ class TorchClearance(ClearanceConstraint):
     what = "torch clearance"
     hint = ("change the work or travel angle, the torch turn range (--torch-turn-deg), the work object, "
             "or move the fixture")
-    which = "torch"
+    body_kind = TORCH
     setting = Threshold("torch_clearance_mm", Field("number", 0.0, 500.0), 5.0, MM, section="collision")
     report_key = "min_torch_clearance_mm"
     detail_key = "torch_closest"

@@ -24,8 +24,8 @@ class TorchFrame(Constraint):
     def values(self, ctx) -> np.ndarray:
         return ctx.torch_sine
 
-    def check(self, ctx, locate, groups=None):
-        bad = self.values(ctx) < self.threshold(ctx.settings)
+    def check(self, ctx, locate, groups=None, threshold=None):
+        bad = self.values(ctx) < (self.threshold(ctx.settings) if threshold is None else threshold)
         return [self.failure(locate(a), None, None) for a, _ in runs(bad)], self.values(ctx)
 
 

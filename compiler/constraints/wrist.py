@@ -6,13 +6,14 @@ REFERENCE.md section 3; the margin itself is computed in compiler/margins.py.
 from __future__ import annotations
 
 from cad2robot.core.units import DEG
-from compiler.constraints import MarginConstraint
+from compiler.constraints import MarginConstraint, Role
 from compiler.settings import Field, Threshold
 
 
 class Wrist(MarginConstraint):
     name = "wrist"
     order = 10
+    roles = frozenset({Role.SCORED, Role.NAMED_SINGULARITY})
     margin_key = "wrist_deg"
     what = "wrist margin (|axis 5|)"
     hint = "allow the torch to turn (--torch-turn-deg), change the torch angles, or move the work object"
