@@ -32,22 +32,23 @@ class StageTimer:
     """Seconds by stage of one plan: `with timer.measure("search"): ...`; nested stages are not
     counted twice (toppra inside the motions counts as toppra only)."""
 
-    def __init__(self) -> None:
+    def __init__(self, clock=time.perf_counter) -> None:
+        self._clock = clock
         self._seconds = dict.fromkeys(STAGES, 0.0)
         self._inner: list[float] = []  # per open stage: seconds of the stages measured inside it
-        self._start = time.perf_counter()
+        self._start = clock()
         self.samples = 0
 
     @contextmanager
     def measure(self, stage: str):
         if stage not in self._seconds:
             raise KeyError(f"no such planner stage: {stage} (one of {', '.join(STAGES)})")
-        t0 = time.perf_counter()
+        t0 = self._clock()
         self._inner.append(0.0)
         try:
             yield
         finally:
-            elapsed = time.perf_counter() - t0
+            elapsed = self._clock() - t0
             self._seconds[stage] += elapsed - self._inner.pop()
             if self._inner:
                 self._inner[-1] += elapsed
@@ -57,9 +58,4 @@ class StageTimer:
 
     def timings(self) -> PlanTimings:
         """The seconds so far, as a frozen record (the total from the timer's making)."""
-        return PlanTimings(MappingProxyType(dict(self._seconds)), time.perf_counter() - self._start, self.samples)
-
-
-def untimed() -> StageTimer:
-    """A timer for a caller that does not read it (a test, the restarts' trial searches)."""
-    return StageTimer()
+        return PlanTimings(MappingProxyType(dict(self._seconds)), self._clock() - self._start, self.samples)

@@ -186,3 +186,37 @@ def test_no_program_is_made_from_a_failed_plans_partial_plan(tmp_path):
     for target in ("rapid", "inform"):
         with pytest.raises(PlanningError, match="no program can be made"):  # ... but it is never emitted
             cad2robot.emit(partial, target, force_target=True)
+
+
+def test_an_emitter_itself_refuses_a_failed_plan(tmp_path):
+    """Not only `cad2robot.emit`: every emitter, called directly (as a plug-in would be), refuses the
+    failed plan, and a planned program whose report says it failed."""
+    import dataclasses
+
+    import cad2robot
+    from compiler.errors import PlanningError
+    from compiler.program import FailedPlan, PlannedProgram
+    from postprocessors import registry
+    from postprocessors.errors import EmitError
+    from postprocessors.rapid import RapidEmitter
+
+    dxf, _ = drawing(tmp_path, speed_mm_s=2500.0)
+    program = cad2robot.load(dxf)
+    with pytest.raises(PlanningError) as info:
+        cad2robot.plan(program, cad2robot.load_cell("irb1400"))
+    failed = info.value.failed
+    assert isinstance(failed, FailedPlan) and not isinstance(failed, PlannedProgram)
+    assert info.value.partial is failed and info.value.report is failed.report
+    assert list(failed.failures) == info.value.failures and failed.stopped_at == "configuration search"
+    assert failed.motions and failed.trajectory is not None
+    with pytest.raises(EmitError, match="no program can be made from a failed plan"):
+        RapidEmitter.emit(failed)
+    for name in ("rapid", "arla", "inform"):
+        with pytest.raises(EmitError):
+            registry.get_target(name).emit(failed)
+    # a PlannedProgram carrying a failed plan's report
+    book = cad2robot.plan(cad2robot.load(REPO / "samples" / "book_linear_weld.dxf"), cad2robot.load_cell("irb1400"))
+    assert RapidEmitter.emit(book)  # the checked plan is emitted
+    broken = dataclasses.replace(book, report=failed.report)
+    with pytest.raises(EmitError, match="no program can be made from it"):
+        RapidEmitter.emit(broken)
