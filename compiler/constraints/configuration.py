@@ -18,12 +18,11 @@ NONE_HINT = ("no single robot configuration covers the whole path without a flip
 
 
 class Configuration(Constraint):
-    name = "configuration"
-    order = 1
-    stage = SEARCH
+    """Said by the search, not checked per sample: `check_path` runs the PATH stage only."""
+
+    name, order, stage = "configuration", 1, SEARCH
     roles = frozenset({Role.CONFIGURATION})
-    what = "robot configuration"
-    hint = NONE_HINT
+    what, hint = "robot configuration", NONE_HINT
 
     def values(self, ctx) -> np.ndarray:
         raise TypeError("the configuration check has no values per sample: the search says where it fails")
