@@ -11,6 +11,7 @@ import importlib
 import pkgutil
 from dataclasses import dataclass, field, fields
 from enum import Enum
+from functools import cached_property
 from types import MappingProxyType
 from typing import Mapping
 
@@ -415,11 +416,19 @@ class ConstraintSet:
 
     bound: tuple[Bound, ...]
 
+    @cached_property
+    def _by_stage(self) -> dict:
+        return {which: tuple(b for b in self.bound if b.constraint.stage == which) for which in Stage}
+
+    @cached_property
+    def _by_role(self) -> dict:
+        return {role: tuple(b for b in self.bound if b.has(role)) for role in Role}
+
     def stage(self, which: Stage) -> tuple[Bound, ...]:
-        return tuple(b for b in self.bound if b.constraint.stage == which)
+        return self._by_stage[Stage(which)]
 
     def having(self, role: Role) -> tuple[Bound, ...]:
-        return tuple(b for b in self.bound if b.has(role))
+        return self._by_role[role]
 
     def one(self, role: Role) -> Bound | None:
         """The constraint of a role that has one at most (reach, joint range, joint rate ...), None when the table has none."""
