@@ -213,8 +213,8 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
     `options` is an `EmitOptions` record; or give its fields as keywords (`target`, `simulate`,
     `force_target`, `name`, `main`), built into the record once. Raises `EmitError` (a controller
     limit; exit 2 for a zone or an option the target cannot take) or `CellError` (unknown target, or
-    one for another controller without `force_target`). A failed plan's partial plan
-    (`PlanningError.partial`) is refused with `PlanningError`.
+    one for another controller without `force_target`). A failed plan
+    (`PlanningError.failed`, also read as `.partial`) is refused with `PlanningError`.
     """
     from compiler.errors import PlanningError
     from postprocessors.errors import EmitError, OptionError

@@ -9,11 +9,9 @@ from dataclasses import replace
 
 import numpy as np
 
+from compiler import constraints
+from compiler.constraints import Role, Stage
 from compiler.search import flange_poses, tcp_poses, turn_grid
-
-# failures no other configuration of the arm cures: the torch's pose along the seam is the drawing's,
-# whatever the arm does, and a link or fixture in the way stays in the way of every part of a split path
-_NOT_CURED_BY_RESTARTS = ("torch_clearance", "link_clearance", "torch_frame")
 
 # the unit mix-ups a drawing's size shows: inch read as mm (25.4), cm as mm (10), m as mm (1000), and back
 UNIT_FACTORS = (25.4, 10.0, 1000.0, 1.0 / 25.4, 0.1, 0.001)
@@ -70,13 +68,34 @@ def _reach_any(cell, p: np.ndarray, R: np.ndarray) -> np.ndarray:
     return out
 
 
+def _checked_by(failure):
+    """The table's constraint a failure names, or None for a failure no constraint made."""
+    try:
+        return constraints.by_name(failure.check)
+    except KeyError:
+        return None
+
+
+def _cured_by_no_configuration(failure) -> bool:
+    """A failure no other configuration of the arm cures: the torch's pose along the seam is the drawing's
+    whatever the arm does (the torch-frame stage), and a body in the way (a clearance) stays in the way of
+    every part of a split path."""
+    check = _checked_by(failure)
+    return check is not None and (check.stage == Stage.FRAMES or Role.CLEARANCE in check.roles)
+
+
+def _is_reach(failure) -> bool:
+    check = _checked_by(failure)
+    return check is not None and Role.REACH in check.roles
+
+
 def restart_can_help(pm, failures, cell) -> bool:
     """Whether splitting path `pm` with restarts can cure its failures: a restart changes the arm's
     configuration between parts, so it helps only where every sample is reachable by some configuration
     (docs/planner.md, "Restarts": configuration changes and joint-limit wraps along the path) and nothing
     the torch or the arm meets is in the way."""
     own = [f for f in failures if f.path == pm.index + 1]
-    if any(f.check in _NOT_CURED_BY_RESTARTS for f in own):
+    if any(_cured_by_no_configuration(f) for f in own):
         return False
     n = len(pm.samples.p)
     # samples are at most 1 mm apart: every few mm is enough to tell a stretch out of reach
@@ -94,7 +113,7 @@ def unit_hint(program, paths, failures, cell) -> str | None:
     units are stated ($INSUNITS) is doubted only when its part, read so, is larger than the robot's
     whole reach (twice the reach across): a smaller part out of reach is more likely placed wrong.
     """
-    if not any(f.check == "reach" for f in failures):
+    if not any(_is_reach(f) for f in failures):
         return None
     welds = [(pm.samples.p[pm.weld_mask], pm.samples.R[pm.weld_mask]) for pm in paths]
     p = np.concatenate([w[0] for w in welds] or [np.zeros((0, 3))])
