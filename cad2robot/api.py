@@ -59,15 +59,16 @@ def load_cell(robot: str | None = None, path=None, **overrides):
     return read_cell(path, robot_name=robot, overrides=flat, target_schemas=registry.settings_schemas())
 
 
-def plan(program, cell, progress=None):
+def plan(program, cell, progress=None, *, max_plan_s: float | None = None):
     """Plan `program` for the cell's robot: every check on every sample, then the timed trajectory.
 
     `progress(done, total, what)` is called as paths are planned. Returns a `PlannedProgram`;
-    raises `PlanningError` listing every failure (nothing can be emitted from a failed plan).
+    raises `PlanningError` listing every failure (nothing can be emitted from a failed plan), and
+    when planning takes longer than `max_plan_s` (default 900 s, `compiler.deadline.MAX_PLAN_S`).
     """
     from compiler import planner
 
-    return planner.plan(program, cell, progress=progress)
+    return planner.plan(program, cell, progress=progress, max_plan_s=max_plan_s)
 
 
 def default_target(robot) -> str:
@@ -174,7 +175,7 @@ class CompiledFiles:
 
 def compile_files(path, cell, target: str | None = None, *, simulate: bool = False, force_target: bool = False,
                   progress=None, reader_options: dict | None = None, name: str | None = None, main: bool = False,
-                  warn=None) -> CompiledFiles:
+                  warn=None, max_plan_s: float | None = None) -> CompiledFiles:
     """Load, plan and emit one drawing for a loaded `Cell`, writing nothing: the one code path of
     `compile` and of every `batch` job. The programs depend on the drawing's file name, not its folder.
     `name` / `main` as in `emit`; `warn` is called with the drawing's warnings once it is read."""
@@ -184,7 +185,7 @@ def compile_files(path, cell, target: str | None = None, *, simulate: bool = Fal
     if warn is not None:
         warn(program.warnings)
     choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
-    planned = plan(program, cell, progress=progress)
+    planned = plan(program, cell, progress=progress, max_plan_s=max_plan_s)
     files = emit(planned, target, simulate, force_target=force_target, name=name, main=main)
     return CompiledFiles(files, report_text(planned.report, program.warnings).encode("utf-8"), planned)
 
@@ -237,7 +238,7 @@ def refuse_overwriting_another_program(outputs: dict) -> None:
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, simulate: bool = False, force_target: bool = False, report=None, trajectory=None,
             preview=None, progress=None, reader_options: dict | None = None, name: str | None = None,
-            main: bool = False, warn=None, cache=None) -> CompileResult:
+            main: bool = False, warn=None, cache=None, max_plan_s: float | None = None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
@@ -247,7 +248,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
     `warn` is called with the drawing's warnings once it is read, before anything is planned or
     written (on a cache hit: the stored ones). `cache` is a folder of `cad2robot.cache` entries: a
     hit writes the stored programs (and report) without planning; `trajectory` and `preview` need
-    the plan, so with them the plan is always made (and stored).
+    the plan, so with them the plan is always made (and stored). `max_plan_s` as in `plan`.
     """
     import json
 
@@ -268,7 +269,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
             warn([w["message"] for w in json.loads(entry.report).get("warnings", [])])
     else:
         result = compile_files(path, cell, target, simulate=simulate, force_target=force_target, progress=progress,
-                               reader_options=options, name=name, main=main, warn=warn)
+                               reader_options=options, name=name, main=main, warn=warn, max_plan_s=max_plan_s)
         if store is not None:
             store.put(key, result.programs, result.report)
     outputs: dict = {Path(out_dir) / file: data for file, data in result.programs.items()}

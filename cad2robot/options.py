@@ -65,6 +65,21 @@ def add_cell_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--cell", help="cell file (TOML, see docs/cell.md); default: the robot's shipped cell")
     for flag, (dest, _, help_text) in CELL_FLAGS.items():
         parser.add_argument(flag, dest=dest, type=float, default=None, help=help_text)
+    # not a cell key, but every command that takes the cell plans with it
+    from compiler.deadline import MAX_PLAN_S
+
+    parser.add_argument("--max-plan-s", type=_seconds, default=None, metavar="S",
+                        help=f"stop planning (exit 3) after this many seconds (default {MAX_PLAN_S:g})")
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number of seconds above 0")
+    return value
 
 
 def cell_from_args(args: argparse.Namespace):

@@ -14,7 +14,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from compiler import constraints
+from compiler import constraints, deadline
 from compiler.bodies import build_scene, clearances, near_seam
 from compiler.errors import PlanningError
 from compiler.motions import build_motions, joint_move_ends
@@ -33,8 +33,16 @@ STAGES = ("ik_s", "margins_s", "toppra_s", "paths_s", "search_s", "checks_s", "t
           "report_s")
 
 
-def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
-    """Plan every path of `program` for the robot of `cell`; fail closed with every failure listed."""
+def plan(program: WeldProgram, cell: Cell, *, progress=None, max_plan_s: float | None = None) -> PlannedProgram:
+    """Plan every path of `program` for the robot of `cell`; fail closed with every failure listed.
+
+    `max_plan_s` (default compiler.deadline.MAX_PLAN_S): past it the plan stops with a PlanningError
+    that says where it was (the loops of every stage look at the deadline)."""
+    with deadline.limit(max_plan_s):
+        return _plan(program, cell, progress)
+
+
+def _plan(program: WeldProgram, cell: Cell, progress) -> PlannedProgram:
     robot, settings = cell.robot, cell.settings
     # seconds by stage (ik, margins and toppra wherever they run; the other stages without them)
     stats = dict.fromkeys(STAGES, 0.0)
@@ -48,7 +56,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     # which side of open faces the torch works from, when nothing else says: the robot's
     side_hint = (np.linalg.inv(cell.wobj) @ np.array([0.0, 0.0, 0.0, 1.0]))[:3]
     t0 = time.perf_counter()
-    paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+    paths = [_build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
     stats["paths_s"] += time.perf_counter() - t0
     stats["samples"] = sum(len(pm.samples.s) for pm in paths)
     scene = build_scene(cell, program)
@@ -60,7 +68,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
         if split is not None:
             program, restarts, notes = split
             t0 = time.perf_counter()
-            paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+            paths = [_build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
             stats["paths_s"] += time.perf_counter() - t0
             solutions, failures = choose_configurations(paths, cell, progress=progress, stats=stats, scene=scene)
     if progress is not None:
@@ -71,6 +79,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
         raise _failed(cell, program, paths, solutions, failures, scene, stats, "configuration search",
                       restarts=restarts, splittable=splittable, tried=settings.allow_restarts)
 
+    deadline.check("joint moves")
     t0 = time.perf_counter()
     ends = joint_move_ends(cell, paths, solutions)
     transits, failures = plan_transits(cell, scene, program, ends)
@@ -78,10 +87,12 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     if failures:
         raise _failed(cell, program, paths, solutions, failures, scene, stats, "joint moves", transits=transits,
                       restarts=restarts)
+    deadline.check("timing the motions")
     t0, toppra_before = time.perf_counter(), stats["toppra_s"]
     motions, blocks = build_motions(cell, paths, solutions, stats, transits, notes=notes)
     t1 = time.perf_counter()
     stats["motions_s"] += t1 - t0 - (stats["toppra_s"] - toppra_before)
+    deadline.check("sampling the trajectory")
     trajectory, timeline = sample_trajectory(blocks, settings.time_step_s)
     traj_failures = check_trajectory(cell, trajectory, motions, paths, blocks, timeline)
     t2 = time.perf_counter()
@@ -96,6 +107,11 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
     stats["total_s"] = time.perf_counter() - t_start
     return PlannedProgram(name=_name(program), source_file=program.source_file, robot=robot, cell=cell, motions=tuple(motions),
                           trajectory=trajectory, report=report, weld_program=program, stats=stats)
+
+
+def _build_path(i, path, program, settings, side_hint):
+    deadline.check(f"sampling path {i + 1}")
+    return build_path(i, path, program, settings, side_hint)
 
 
 def _name(program) -> str:

@@ -13,13 +13,14 @@ import numpy as np
 
 from cad2robot.core.curves import Arc, Composite, Line
 from cad2robot.core.units import MM
+from compiler import deadline
 from compiler.bodies import clearances
 from compiler.path import build_path
 from compiler.program import Target
 from compiler.records import RestartReport
 from compiler.search import choose_configurations
 from compiler.torch import elementary_pieces
-from compiler.transits import joint_line, route
+from compiler.transits import Transit, joint_line, route
 from importers.ir import Path, Segment, SegmentKind
 
 MAX_PARTS = 6  # a weld is split into at most this many parts (five restarts)
@@ -78,10 +79,13 @@ def longest_parts(path: Path, overlap_m: float, plans) -> list[Part] | None:
     total = weld_length(path)
     cuts = [total * k / CUTS for k in range(CUTS + 1)]
     spans, done, before = [], 0, None  # done: index of the cut the parts so far reach
+    # bounded: every round adds a part that reaches a later cut or returns, at most MAX_PARTS rounds,
+    # each a bisection of at most log2(CUTS) + 2 tries
     while done < CUTS:
         start = 0.0 if not spans else max(0.0, cuts[done] - overlap_m)
         lo, hi, best, found = done + 1, CUTS, None, None
         while lo <= hi:
+            deadline.check(f"restarts: splitting a path ({len(spans) + 1} part(s) so far)")
             mid = (lo + hi) // 2 if best is not None or hi != CUTS else hi  # the whole rest first
             solution = plans(part_path(path, start, cuts[mid], not spans), before)
             if solution is not None:
@@ -164,7 +168,7 @@ def _move_clear(cell, scene, program, before, after, routed: bool) -> bool:
         return True
     if routed:  # the detours over the part, not the sampling planner: seconds per try, not minutes
         start, end = Target(before.poses[-1], before.q[-1]), Target(after.poses[0], after.q[0])
-        return route(cell, scene, program, start, end, sampling=False) is not None
+        return isinstance(route(cell, scene, program, start, end, sampling=False), Transit)
     q = joint_line(before.q[-1], after.q[0])
     return float(clearances(scene, q, np.zeros(len(q), dtype=bool)).margin(cell.settings).min()) >= 0.0
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from compiler import constraints
+from compiler import constraints, deadline
 from compiler.bodies import clearances, near_seam
 from compiler.path import ORIENT_LENGTH, PathSamples
 from compiler.records import Failure
@@ -386,6 +386,7 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
         stats["search_s"] += time.perf_counter() - t0
         ahead = _first_candidates_ahead(cell, [pm for pm, _ in batch], found, q_prev, margin, stats, scene, near)
         for pm, _ in batch:
+            deadline.check(f"configuration search, path {pm.index + 1}")
             if progress is not None:
                 progress(pm.index, total, f"path {pm.index + 1}")
             if pm.failures:
@@ -395,7 +396,9 @@ def choose_configurations(paths, cell, *, progress=None, stats: dict, scene=None
             chosen, first_failures = None, None
             queue, tried, repairs = list(found[pm.index]), set(), 0
             k = -1
+            # bounded: each candidate is tried once (`tried`), the queue refilled at most MAX_COLLISION_REPAIRS times
             while queue:
+                deadline.check(f"configuration search, path {pm.index + 1}")
                 cand = queue.pop(0)
                 key = (cand.branch, cand.phi.tobytes())
                 if key in tried:

@@ -7,12 +7,14 @@ the `planning` extra (OMPL) is installed, a sampling-based planner in joint spac
 
 from __future__ import annotations
 
+import hashlib
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
-from compiler import constraints
+from compiler import constraints, deadline
 from compiler.bodies import clearances, place_frames
 from compiler.program import Target
 from compiler.records import Failure, Location
@@ -21,7 +23,12 @@ STEP_RAD = math.radians(0.25)  # joint step between collision samples along a jo
 LIFT_STEP_M = 0.020  # via targets this far apart on the way up and down: joint moves between them stay near the line
 RAISES_M = np.array([0.0, 0.05, 0.10, 0.15, 0.25, 0.35])  # further tries cross this much higher (small arms reach less)
 OMPL_STATE_CHECKS = 3000  # validity checks the sampling planner may spend on one move (about 1 ms each)
-OMPL_SEED = 1  # OMPL's random numbers: one drawing, one program
+# wall-clock cap of one sampling-planner solve, whatever OMPL does (it can wait without checking a
+# state: an unreachable goal region); 3000 checks take about 3 s on an idle machine, so only a
+# machine more than 5x slower, or a planner that stopped checking, meets it
+OMPL_WALL_S = 15.0
+OMPL_SEED = 1  # OMPL's random numbers: one move, one route (mixed into each move's own seed)
+MAX_LIFT_STEPS = 500  # via targets of one lift (10 m): no arm reaches further, and the loop stays bounded
 
 
 @dataclass(frozen=True, eq=False)
@@ -30,6 +37,14 @@ class Transit:
 
     vias: tuple[Target, ...]
     how: str  # "direct", "over the part", "sampling planner"
+
+
+@dataclass(frozen=True)
+class NoRoute:
+    """Why a joint move got no route, in words for its failure message."""
+
+    why: str  # "" when every strategy simply found none
+    at: np.ndarray | None = None  # the end (joint vector) that is itself too close, when that is why
 
 
 def joint_line(q_a: np.ndarray, q_b: np.ndarray) -> np.ndarray:
@@ -201,8 +216,13 @@ def _lift_along(robot, cell, pose, q_ref, height, direction, partial=False) -> l
         return []
     distance = (height - p[2]) / direction[2]
     count = max(1, int(math.ceil(distance / LIFT_STEP_M)))
+    if count > MAX_LIFT_STEPS:  # further than any arm reaches: the IK would fail on the way anyway
+        if not partial:
+            return None
+        distance, count = MAX_LIFT_STEPS * LIFT_STEP_M, MAX_LIFT_STEPS
     out, q_prev = [], q_ref
     for k in range(1, count + 1):
+        deadline.check("joint moves: lifting over the part")
         lifted = pose.copy()
         lifted[:3, 3] = p + direction * (distance * k / count)
         q = _nearest_solution(robot, cell.wobj @ lifted @ np.linalg.inv(cell.tool.tcp), q_prev)
@@ -214,17 +234,23 @@ def _lift_along(robot, cell, pose, q_ref, height, direction, partial=False) -> l
 
 
 def route(cell, scene, program, start: Target, end: Target, direct_collides: bool | None = None, *,
-          sampling: bool = True) -> Transit | None:
-    """A collision-free joint move start -> end: direct, over the part, or (`sampling`) by the sampling planner."""
+          sampling: bool = True) -> Transit | NoRoute:
+    """A collision-free joint move start -> end: direct, over the part, or (`sampling`) by the sampling
+    planner; `NoRoute` when there is none. Every strategy is bounded: len(RAISES_M) heights, one
+    back-off, the planner's check budget and OMPL_WALL_S, each lift at most MAX_LIFT_STEPS vias."""
     robot = cell.robot
     if direct_collides is None:
         direct_collides = _line_collides(cell, scene, start.q, end.q)
     if not direct_collides:
         return Transit((), "direct")
+    blocked = blocked_end(cell, scene, start.q, end.q)
+    if blocked is not None:  # every route starts and ends there: none can be clear
+        return blocked
     base = clearance_height(cell, program)
     # higher when the crossing still collides: a torch turned over from one side of a web to the
     # other sweeps its tip through a circle as long as the torch
     for height in base + RAISES_M:
+        deadline.check("joint moves: the detours over the part")
         up = _lift(robot, cell, start.pose, start.q, height)
         down = _lift(robot, cell, end.pose, end.q, height)
         if up is None or down is None:
@@ -241,9 +267,11 @@ def route(cell, scene, program, start: Target, end: Target, direct_collides: boo
         chain = [start.q] + [v.q for v in vias] + [end.q]
         if all(not _line_collides(cell, scene, a, b) for a, b in zip(chain[:-1], chain[1:])):
             return Transit(tuple(vias), "back off along the torch")
-    found = _sampling_planner(cell, scene, start.q, end.q) if sampling else None
-    if found is None:
-        return None
+    if not sampling:
+        return NoRoute("")
+    found = _sampling_planner(cell, scene, start.q, end.q)
+    if isinstance(found, NoRoute):
+        return found
     return Transit(tuple(Target(np.linalg.inv(cell.wobj) @ robot.fk(q) @ cell.tool.tcp, q) for q in found),
                    "sampling planner")
 
@@ -256,31 +284,47 @@ def sampling_planner_available() -> bool:
     return True
 
 
-def _seed_ompl(ou) -> None:
-    """OMPL's random numbers from a fixed seed, so that one compile gives the same program every run
-    (OMPL takes the seed only before its first random number: once per process)."""
-    global _OMPL_SEEDED
-    if not _OMPL_SEEDED:
-        ou.RNG.setSeed(OMPL_SEED)
-        _OMPL_SEEDED = True
+def blocked_end(cell, scene, q_a: np.ndarray, q_b: np.ndarray) -> NoRoute | None:
+    """`NoRoute` when q_a or q_b is itself closer than a clearance threshold (no route can start or end
+    there; `_worst` at it names the pair), else None."""
+    for which, q in (("start", q_a), ("end", q_b)):
+        q = np.asarray(q, dtype=float)
+        if _worst(cell, scene, q[None])[0]:
+            return NoRoute(f"at the move's {which} itself, so no route can {which} there", q)
+    return None
 
 
-_OMPL_SEEDED = False
+def move_seed(q_a: np.ndarray, q_b: np.ndarray) -> int:
+    """OMPL's seed for the move q_a -> q_b, from the move alone: its route never depends on what the
+    process planned before (1 .. 2**31 - 1: OMPL takes no 0)."""
+    digest = hashlib.sha256(np.asarray([OMPL_SEED], dtype=np.int64).tobytes()
+                            + np.ascontiguousarray(q_a, dtype=float).tobytes()
+                            + np.ascontiguousarray(q_b, dtype=float).tobytes()).digest()
+    return int.from_bytes(digest[:4], "little") % (2**31 - 1) + 1
 
 
-def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | None:
-    """Via joint vectors from OMPL's RRT-Connect, shortcut, every leg checked again; None when OMPL
-    is not installed or finds nothing within OMPL_STATE_CHECKS validity checks (a budget counted in
-    checks, not seconds: the same drawing gets the same program on a busy machine)."""
+def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | NoRoute:
+    """Via joint vectors from OMPL's RRT-Connect, shortcut, every leg checked again; `NoRoute` when OMPL
+    is not installed, an end is itself too close (refused before solving: OMPL would wait for a valid
+    goal forever), or nothing is found within OMPL_STATE_CHECKS validity checks or OMPL_WALL_S seconds
+    (or what is left of the plan's --max-plan-s). The check budget, not the clock, ends a search on
+    any machine up to 5x slower than an idle one: the same drawing gets the same program."""
     try:
         from ompl import base as ob
         from ompl import geometric as og
         from ompl import util as ou
     except ImportError:
-        return None
+        return NoRoute("")
+    blocked = blocked_end(cell, scene, q_a, q_b)
+    if blocked is not None:
+        return blocked
     if hasattr(ou, "setLogLevel") and hasattr(ou, "LogLevel"):
         ou.setLogLevel(ou.LogLevel.LOG_NONE)
-    _seed_ompl(ou)
+    # Every OMPL random generator takes its seed, when it is made, from one process-wide sequence;
+    # setSeed restarts that sequence even after the first draw (OMPL logs an error that it is
+    # "already started", silenced above), and the sampler and planner below are made after it: the
+    # route is a function of this move alone (tests/test_bounds.py plans a drawing alone and after another)
+    ou.RNG.setSeed(move_seed(q_a, q_b))
     robot = cell.robot
     space = ob.RealVectorStateSpace(6)
     bounds = ob.RealVectorBounds(6)
@@ -305,13 +349,24 @@ def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | None:
     info = setup.getSpaceInformation()
     info.setStateValidityCheckingResolution(STEP_RAD / max(space.getMaximumExtent(), 1e-9))
     setup.setPlanner(og.RRTConnect(info))
-    setup.solve(ob.PlannerTerminationCondition(lambda: checks[0] >= OMPL_STATE_CHECKS))
+    cap_s = min(OMPL_WALL_S, deadline.remaining_s())
+    t0 = time.monotonic()
+    # either stops it: the budget of checks, or the clock (OMPL's own timed condition, checked in the
+    # planner's loops and while it waits for goal states)
+    setup.solve(ob.plannerOrTerminationCondition(
+        ob.PlannerTerminationCondition(lambda: checks[0] >= OMPL_STATE_CHECKS),
+        ob.timedPlannerTerminationCondition(max(cap_s, 0.0))))
+    elapsed = time.monotonic() - t0
+    deadline.check("joint moves: the sampling planner")
     if not setup.haveExactSolutionPath():
-        return None
+        if checks[0] < OMPL_STATE_CHECKS and elapsed >= cap_s:
+            return NoRoute(f"the sampling planner stopped at its {cap_s:.3g} s limit after {checks[0]} of its "
+                           f"{OMPL_STATE_CHECKS} state checks and found no route")
+        return NoRoute("")
     path = setup.getSolutionPath()
     states = [np.array([path.getState(k)[i] for i in range(6)]) for k in range(path.getStateCount())]
     chain = _shortcut(cell, scene, [np.asarray(q_a, dtype=float)] + states[1:-1] + [np.asarray(q_b, dtype=float)])
-    return None if chain is None else chain[1:-1]
+    return NoRoute("") if chain is None else chain[1:-1]
 
 
 def _shortcut(cell, scene, chain: list[np.ndarray]) -> list[np.ndarray] | None:
@@ -319,7 +374,8 @@ def _shortcut(cell, scene, chain: list[np.ndarray]) -> list[np.ndarray] | None:
     farthest later one whose joint move `_lines_collide` proves clear. None when not even the next
     state is (the sampling planner's checks are samples; ours are the proof)."""
     out, i = [chain[0]], 0
-    while i < len(chain) - 1:
+    while i < len(chain) - 1:  # i grows every round: at most len(chain) rounds
+        deadline.check("joint moves: shortening the sampling planner's route")
         later = list(range(len(chain) - 1, i, -1))
         collides = _lines_collide(cell, scene, [(chain[i], chain[j]) for j in later])
         reach = next((j for j, hit in zip(later, collides) if not hit), None)
@@ -337,18 +393,25 @@ def plan_transits(cell, scene, program, ends: list[tuple[Target, Target, str, in
         return [Transit((), "direct") for _ in ends], failures
     direct = _lines_collide(cell, scene, [(start.q, end.q) for start, end, _, _ in ends])
     for (start, end, what, path), collides in zip(ends, direct):
+        deadline.check(f"joint moves: {what}")
         found = route(cell, scene, program, start, end, direct_collides=bool(collides))
-        if found is not None:
+        if isinstance(found, Transit):
             transits.append(found)
             continue
-        _, value, threshold, pair, check = _worst(cell, scene, joint_line(start.q, end.q))
-        extra = "" if sampling_planner_available() else \
-            "; the sampling planner would try more: pip install 'cad2robot[planning]'"
+        measured = joint_line(start.q, end.q) if found.at is None else found.at[None]
+        _, value, threshold, pair, check = _worst(cell, scene, measured)
         location = Location(path, None, "transit", None, None, None, f"{program.source_file}, joint move {what}")
-        text = (f"{constraints.by_name(check).what} is {value:.3g} mm, below the threshold {threshold:.3g} mm "
-                f"({pair}) and no detour over the part was found")
+        text = f"{constraints.by_name(check).what} is {value:.3g} mm, below the threshold {threshold:.3g} mm ({pair})"
+        if found.at is not None:
+            text += f" {found.why}"
+            hint = ("start the approach or end the escape further from the part, or move the fixture; a drawing "
+                    "read in the wrong units puts them this close: check its units")
+        else:
+            text += " and no detour over the part was found" + (f": {found.why}" if found.why else "")
+            hint = "move the work object or the fixture, raise home, or lower [collision] detour_height_mm" + (
+                "" if sampling_planner_available() else
+                "; the sampling planner would try more: pip install 'cad2robot[planning]'")
         failures.append(Failure.at(location, check, value, threshold, constraints.message(
-            location, "", None, None, "", "move the work object or the fixture, raise home, or lower "
-            "[collision] detour_height_mm" + extra, text=text)))
+            location, "", None, None, "", hint, text=text)))
         transits.append(None)
     return transits, failures

@@ -69,6 +69,7 @@ class Job:
     chord_tol_mm: float
     join_tol_mm: float
     environment: tuple = ()  # (name, value or None) of OUTPUT_ENVIRONMENT, as this process has them
+    max_plan_s: float | None = None  # --max-plan-s: each job's own plan limit
 
 
 @dataclass(frozen=True)
@@ -152,7 +153,7 @@ def run_job(job: Job) -> JobResult:
             with _environment(dict(job.environment)):
                 out = compile_files(path, cell, job.target, simulate=job.simulate, force_target=job.force_target,
                                     reader_options={"chord_tol_mm": job.chord_tol_mm, "join_tol_mm": job.join_tol_mm,
-                                                    "workpiece": tuple(workpieces)})
+                                                    "workpiece": tuple(workpieces)}, max_plan_s=job.max_plan_s)
         except Cad2RobotError as error:
             failures = tuple({k: (as_given(v) if isinstance(v, str) else v) for k, v in f.to_dict().items()}
                              for f in getattr(error, "failures", ()))
@@ -238,7 +239,7 @@ def _read_job(index: int, given: str, args, cell: bytes, options: dict) -> Job |
 
     return Job(index, given, drawing, workpieces, cell, args.target, args.simulate, args.force_target,
                options["chord_tol_mm"], options["join_tol_mm"],
-               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT))
+               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT), args.max_plan_s)
 
 
 def _check_names(inputs: list[str]) -> None:

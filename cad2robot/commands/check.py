@@ -31,7 +31,7 @@ def run(args) -> int:
     print_warnings("check", program.warnings)
     progress = Progress()
     try:
-        planned = plan(program, cell, progress=progress)
+        planned = plan(program, cell, progress=progress, max_plan_s=args.max_plan_s)
     except PlanningError as error:
         progress.close()
         for restart in getattr(error.report, "restarts", ()):

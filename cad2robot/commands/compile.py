@@ -40,7 +40,8 @@ def run(args) -> int:
                          cell=cell_from_args(args), simulate=args.simulate, force_target=args.force_target,
                          report=args.report, trajectory=args.trajectory, preview=args.preview, progress=progress,
                          reader_options=reader_options(args), name=args.name, main=args.main,
-                         warn=lambda found: print_warnings("compile", found), cache=args.cache)
+                         warn=lambda found: print_warnings("compile", found), cache=args.cache,
+                         max_plan_s=args.max_plan_s)
     finally:
         progress.close()
     report = result.report

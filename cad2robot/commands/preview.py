@@ -37,7 +37,7 @@ def run(args) -> int:
     print_warnings("preview", program.warnings)
     error = None
     try:
-        planned = plan(program, cell)
+        planned = plan(program, cell, max_plan_s=args.max_plan_s)
     except PlanningError as failed:
         if getattr(failed, "partial", None) is None:
             raise  # nothing was planned that could be shown
