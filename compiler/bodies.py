@@ -242,21 +242,34 @@ class Clearances:
                           self.links_pair[start:stop])
 
 
+NEAR_SEAM_SLACK = 1e-9  # relative: the k-d tree's distances and numpy's norms differ by far less
+
+
 def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.ndarray | None = None,
               seam_stride: int = 1) -> np.ndarray:
     """(N,) where the torch's exempt tip may touch the work: the weld samples, and the samples `rows`
     (default: every other one) whose TCP `points` (N, 3) lie within `reach_m` of a weld sample (every
-    `seam_stride`-th of them: the caller widens `reach_m` by their spacing)."""
+    `seam_stride`-th of them: the caller widens `reach_m` by their spacing).
+
+    n log n: a k-d tree of the seam samples finds each sample's nearest one. Its distance is summed
+    in its own order, so where it lies within NEAR_SEAM_SLACK of `reach_m` the sample is decided by
+    numpy's norm to every seam sample in that ball, as the all-pairs table did: the same bits."""
+    from scipy.spatial import cKDTree
+
     out = weld.copy()
     if not weld.any() or reach_m <= 0:
         return out
     seam = points[weld][::seam_stride]
     others = np.flatnonzero(~weld if rows is None else rows & ~weld)
-    step = max(1, 4_000_000 // max(len(seam), 1))  # rows per block: the distance table stays a few tens of MB
-    for start in range(0, len(others), step):
-        block = others[start : start + step]
-        gap = np.linalg.norm(points[block, None, :] - seam[None, :, :], axis=2).min(axis=1)
-        out[block] = gap <= reach_m
+    if not len(others):
+        return out
+    slack = NEAR_SEAM_SLACK * reach_m
+    tree = cKDTree(seam, balanced_tree=False, compact_nodes=False)  # built faster, answers the same
+    nearest, _ = tree.query(points[others], k=1, distance_upper_bound=reach_m + slack)
+    out[others[nearest < reach_m - slack]] = True
+    for k in others[(nearest >= reach_m - slack) & np.isfinite(nearest)]:
+        ball = tree.query_ball_point(points[k], reach_m + slack)
+        out[k] = bool(np.linalg.norm(points[k] - seam[ball], axis=1).min() <= reach_m)
     return out
 
 

@@ -9,6 +9,7 @@ the preview; nothing can be emitted from it.
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import replace
 
@@ -20,7 +21,7 @@ from compiler.errors import PlanningError
 from compiler.motions import build_motions, joint_move_ends
 from compiler.path import build_path
 from compiler.program import Cell, PlannedProgram
-from compiler.records import PlanReport, RestartReport
+from compiler.records import Failure, Location, PlanReport, RestartReport
 from compiler.report import build_report
 from compiler.restarts import MAX_PARTS, can_split, split_where_needed
 from compiler.search import SCORE_CAP, Solution, candidates, choose_configurations, solve_branch
@@ -53,6 +54,7 @@ def _plan(program: WeldProgram, cell: Cell, progress) -> PlannedProgram:
                          file=program.source_file,
                          hint="put the seams on layers named like 'WELD 0 150 21.3 10 0' (`cad2robot inspect` lists "
                               "the layers read)")
+    _refuse_out_of_any_reach(program, cell)
     # which side of open faces the torch works from, when nothing else says: the robot's
     side_hint = (np.linalg.inv(cell.wobj) @ np.array([0.0, 0.0, 0.0, 1.0]))[:3]
     t0 = time.perf_counter()
@@ -107,6 +109,49 @@ def _plan(program: WeldProgram, cell: Cell, progress) -> PlannedProgram:
     stats["total_s"] = time.perf_counter() - t_start
     return PlannedProgram(name=_name(program), source_file=program.source_file, robot=robot, cell=cell, motions=tuple(motions),
                           trajectory=trajectory, report=report, weld_program=program, stats=stats)
+
+
+def reach_bound_m(cell: Cell) -> float:
+    """m: no TCP of this arm and tool is ever further than this from the robot's base origin.
+
+    The triangle inequality along the OPW chain: the shoulder (a1, b, c1 from the base origin), the
+    upper arm c2, the forearm to the wrist centre (c3, a2), the wrist to the flange c4, the flange to
+    the TCP. A bound, not the data sheet's reach: it can never refuse a seam the arm can weld."""
+    g = cell.robot.geometry
+    return float(math.sqrt(g.a1**2 + g.b**2 + g.c1**2) + abs(g.c2) + math.hypot(g.c3, g.a2) + abs(g.c4)
+                 + np.linalg.norm(cell.tool.tcp[:3, 3]))
+
+
+def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell) -> None:
+    """PlanningError, before anything is sampled, for every path with a drawn point beyond
+    `reach_bound_m` from the robot's base (a 300 m seam is not sampled, searched and then refused)."""
+    bound = reach_bound_m(cell)
+    failures = []
+    for number, path in enumerate(program.paths, start=1):
+        far, far_at = 0.0, None
+        for k, seg in enumerate(path.segments):
+            p = np.asarray(seg.points_m, dtype=float).reshape(-1, 3)
+            if not len(p):
+                continue
+            d = np.linalg.norm(p @ cell.wobj[:3, :3].T + cell.wobj[:3, 3], axis=1)
+            if d.max() > far:
+                far, far_at = float(d.max()), k
+        if far <= bound:
+            continue
+        seg = path.segments[far_at]
+        length = sum(float(np.linalg.norm(np.diff(np.asarray(s.points_m).reshape(-1, 3), axis=0), axis=1).sum())
+                     for s in path.segments)
+        head = f"{seg.source.file}:{seg.source.line}" if seg.source.line is not None else seg.source.file
+        where = f"{head} layer {seg.source.layer!r}, path {number} segment {far_at + 1} ({seg.kind.value})"
+        location = Location(number, far_at + 1, seg.kind.value, seg.source.layer, seg.source.line, None, where)
+        text = (f"the path ({length:.4g} m long) has a point {far:.4g} m from the robot's base: out of any reach of "
+                f"the {cell.robot.name} with this tool, which reaches at most {bound:.3g} m (a bound that never "
+                f"refuses a seam the arm can weld)")
+        failures.append(Failure.at(location, "reach", far, bound, constraints.message(
+            location, "", None, None, "", "check the drawing's units (--units for a mesh) and the work object's "
+            "origin in the cell", text=text), unit="m"))
+    if failures:
+        raise _planning_error(cell, failures)
 
 
 def _build_path(i, path, program, settings, side_hint):

@@ -23,10 +23,10 @@ STEP_RAD = math.radians(0.25)  # joint step between collision samples along a jo
 LIFT_STEP_M = 0.020  # via targets this far apart on the way up and down: joint moves between them stay near the line
 RAISES_M = np.array([0.0, 0.05, 0.10, 0.15, 0.25, 0.35])  # further tries cross this much higher (small arms reach less)
 OMPL_STATE_CHECKS = 3000  # validity checks the sampling planner may spend on one move (about 1 ms each)
-# wall-clock cap of one sampling-planner solve, whatever OMPL does (it can wait without checking a
-# state: an unreachable goal region); 3000 checks take about 3 s on an idle machine, so only a
-# machine more than 5x slower, or a planner that stopped checking, meets it
-OMPL_WALL_S = 15.0
+# wall-clock cap of one sampling-planner solve, whatever OMPL does (it can wait without ever checking
+# a state). Not a few seconds: one check took 7-14 ms here at load average 10 on 2 cores (1 ms idle),
+# 3000 of them 20-40 s, and a cap met before the budget would make the program depend on the load
+OMPL_WALL_S = 60.0
 OMPL_SEED = 1  # OMPL's random numbers: one move, one route (mixed into each move's own seed)
 MAX_LIFT_STEPS = 500  # via targets of one lift (10 m): no arm reaches further, and the loop stays bounded
 
@@ -308,7 +308,7 @@ def _sampling_planner(cell, scene, q_a, q_b) -> list[np.ndarray] | NoRoute:
     is not installed, an end is itself too close (refused before solving: OMPL would wait for a valid
     goal forever), or nothing is found within OMPL_STATE_CHECKS validity checks or OMPL_WALL_S seconds
     (or what is left of the plan's --max-plan-s). The check budget, not the clock, ends a search on
-    any machine up to 5x slower than an idle one: the same drawing gets the same program."""
+    a loaded machine too: the same drawing gets the same program."""
     try:
         from ompl import base as ob
         from ompl import geometric as og
