@@ -10,7 +10,8 @@ ik_poses_per_s (all 8 branches, one core, per CPU second), plan_seams_per_s (1,0
 compile_s and peak_rss_mb ({"10", "100", "1000", "10000"}: the generated part, DXF -> RAPID, collision on;
 null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time),
 batch_two_process_ceiling (`batch --jobs 1` time / the time of its two halves run as two independent
-`--jobs 1` batches at once: what two cores of this machine give without any pool), machine.
+`--jobs 1` batches at once: what two cores of this machine give without any pool), near_seam_s
+(compiler.bodies.near_seam on 10^6 path samples, CPU s; bench_near_seam.py), machine.
 """
 
 from __future__ import annotations
@@ -47,11 +48,12 @@ class Config:
     compile_seams: tuple = (10, 100, 1000, 10000)
     batch_drawings: int = 20  # as the catalogue of the batch tests (issue 14: 20 drawings)
     batch_seams: int = 100
+    near_seam_samples: int = 1_000_000
 
 
 FULL = Config()
 QUICK = Config(repeat=1, dxf_mb=2.0, ik_poses=20_000, plan_seams=20, compile_seams=(10, 100), batch_drawings=2,
-               batch_seams=5)
+               batch_seams=5, near_seam_samples=100_000)
 
 
 def log(text: str) -> None:
@@ -189,6 +191,14 @@ def _two_at_once(argvs: list[list[str]]) -> float:
     return time.perf_counter() - start
 
 
+def bench_near_seam(config: Config) -> dict:
+    import bench_near_seam
+
+    seconds = bench_near_seam.measure(config.near_seam_samples, config.repeat)
+    log(f"near_seam: {config.near_seam_samples} samples in {seconds:.3f} s CPU (median of {config.repeat})")
+    return {"near_seam_s": seconds}
+
+
 def machine() -> dict:
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
@@ -203,6 +213,7 @@ MEASURES = {
     "plan": ("plan_seams_per_s",),
     "compile": ("compile_s", "peak_rss_mb"),
     "batch": ("batch_speedup_2_jobs", "batch_two_process_ceiling"),
+    "near_seam": ("near_seam_s",),
 }
 
 
@@ -212,7 +223,7 @@ def run(config: Config, skip=()) -> dict:
         tmp = Path(tmp)
         measures = {"dxf": lambda: bench_dxf(config, tmp), "ik": lambda: bench_ik(config),
                     "plan": lambda: bench_plan(config), "compile": lambda: bench_compile(config, tmp),
-                    "batch": lambda: bench_batch(config, tmp)}
+                    "batch": lambda: bench_batch(config, tmp), "near_seam": lambda: bench_near_seam(config)}
         for name, measure in measures.items():
             if name in skip:
                 result.update(dict.fromkeys(MEASURES[name]))
