@@ -122,9 +122,16 @@ def reach_bound_m(cell: Cell) -> float:
                  + np.linalg.norm(cell.tool.tcp[:3, 3]))
 
 
+# paths with a point this many times `reach_bound_m` from the base are refused before sampling; nearer
+# ones go to the search, whose reach check says where along the seam it leaves reach, with the
+# report of every segment (sampling them costs little: a seam within 2 x 2.2 m is at most metres long)
+REFUSE_BEYOND_BOUND = 2.0
+
+
 def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell) -> None:
     """PlanningError, before anything is sampled, for every path with a drawn point beyond
-    `reach_bound_m` from the robot's base (a 300 m seam is not sampled, searched and then refused)."""
+    REFUSE_BEYOND_BOUND x `reach_bound_m` from the robot's base (a 300 m seam is not sampled,
+    searched and then refused)."""
     bound = reach_bound_m(cell)
     failures = []
     for number, path in enumerate(program.paths, start=1):
@@ -136,7 +143,7 @@ def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell) -> None:
             d = np.linalg.norm(p @ cell.wobj[:3, :3].T + cell.wobj[:3, 3], axis=1)
             if d.max() > far:
                 far, far_at = float(d.max()), k
-        if far <= bound:
+        if far <= REFUSE_BEYOND_BOUND * bound:
             continue
         seg = path.segments[far_at]
         length = sum(float(np.linalg.norm(np.diff(np.asarray(s.points_m).reshape(-1, 3), axis=0), axis=1).sum())
@@ -145,8 +152,8 @@ def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell) -> None:
         where = f"{head} layer {seg.source.layer!r}, path {number} segment {far_at + 1} ({seg.kind.value})"
         location = Location(number, far_at + 1, seg.kind.value, seg.source.layer, seg.source.line, None, where)
         text = (f"the path ({length:.4g} m long) has a point {far:.4g} m from the robot's base: out of any reach of "
-                f"the {cell.robot.name} with this tool, which reaches at most {bound:.3g} m (a bound that never "
-                f"refuses a seam the arm can weld)")
+                f"the {cell.robot.name} with this tool, which reaches at most {bound:.3g} m (its links and tool end to "
+                f"end; refused beyond {REFUSE_BEYOND_BOUND:g}x that, it never refuses a seam the arm can weld)")
         failures.append(Failure.at(location, "reach", far, bound, constraints.message(
             location, "", None, None, "", "check the drawing's units (--units for a mesh) and the work object's "
             "origin in the cell", text=text), unit="m"))

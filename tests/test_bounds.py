@@ -274,12 +274,12 @@ def test_a_300_m_seam_is_refused_before_it_is_sampled():
     assert "check the drawing's units" in failure.message
 
 
-def test_a_seam_inside_the_bound_is_left_to_the_search():
-    # the plate moved out to 2.05 m from the base: inside the 2.16 m bound, beyond the arm's reach;
-    # the search refuses it (on reach, as before), not the bound
+def test_a_seam_inside_twice_the_bound_is_left_to_the_search():
+    # the plate moved out to 4.1 m from the base: inside twice the 2.16 m bound, beyond the arm's
+    # reach; the search refuses it (on reach, located along the seam, as before), not the bound
     program = cad2robot.load(SAMPLES / "book_linear_weld.dxf")
     with pytest.raises(PlanningError) as caught:
-        cad2robot.plan(program, cad2robot.load_cell("irb1400", wobj={"origin_mm": [1700.0, -350.0, 200.0]}))
+        cad2robot.plan(program, cad2robot.load_cell("irb1400", wobj={"origin_mm": [3800.0, -350.0, 200.0]}))
     assert caught.value.failures and all("out of any reach" not in f.message for f in caught.value.failures)
 
 
