@@ -66,9 +66,10 @@ def plan(program, cell, progress=None, *, max_plan_s: float | None = None):
     raises `PlanningError` listing every failure (nothing can be emitted from a failed plan), and
     when planning takes longer than `max_plan_s` (default 900 s, `compiler.deadline.MAX_PLAN_S`).
     """
-    from compiler import planner
+    from compiler import deadline, planner
 
-    return planner.plan(program, cell, progress=progress, max_plan_s=max_plan_s)
+    with deadline.limit(max_plan_s):  # planner.plan keeps the limit opened here
+        return planner.plan(program, cell, progress=progress)
 
 
 def default_target(robot) -> str:
@@ -185,7 +186,10 @@ def compile_files(path, cell, target: str | None = None, *, simulate: bool = Fal
     if warn is not None:
         warn(program.warnings)
     choose_target(cell.robot, target, force_target)  # a wrong target is said before a long plan
-    planned = plan(program, cell, progress=progress, max_plan_s=max_plan_s)
+    from compiler import deadline
+
+    with deadline.limit(max_plan_s):  # the plan below keeps it
+        planned = plan(program, cell, progress=progress)
     files = emit(planned, target, simulate, force_target=force_target, name=name, main=main)
     return CompiledFiles(files, report_text(planned.report, program.warnings).encode("utf-8"), planned)
 

@@ -33,7 +33,11 @@ _CURRENT: contextvars.ContextVar[Deadline | None] = contextvars.ContextVar("plan
 
 @contextlib.contextmanager
 def limit(seconds: float | None):
-    """The deadline of one plan, `seconds` from now (None: MAX_PLAN_S; inf: none)."""
+    """The deadline of one plan, `seconds` from now (inf: none). None: the enclosing one's (a caller such
+    as `cad2robot.compile_files` that opened it), else MAX_PLAN_S."""
+    if seconds is None and _CURRENT.get() is not None:
+        yield
+        return
     seconds = MAX_PLAN_S if seconds is None else float(seconds)
     if not seconds > 0:
         raise ValueError(f"a plan's time limit must be > 0 s, not {seconds}")

@@ -151,8 +151,8 @@ def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell) -> None:
         head = f"{seg.source.file}:{seg.source.line}" if seg.source.line is not None else seg.source.file
         where = f"{head} layer {seg.source.layer!r}, path {number} segment {far_at + 1} ({seg.kind.value})"
         location = Location(number, far_at + 1, seg.kind.value, seg.source.layer, seg.source.line, None, where)
-        text = (f"the path ({length:.4g} m long) has a point {far:.4g} m from the robot's base: out of any reach of "
-                f"the {cell.robot.name} with this tool, which reaches at most {bound:.3g} m (its links and tool end to "
+        text = (f"the path ({length:.4g} m long) has a point {far:.4g} m from the robot's base: out of reach of the "
+                f"{cell.robot.name} with this tool in any configuration, which reaches at most {bound:.3g} m (its links and tool end to "
                 f"end; refused beyond {REFUSE_BEYOND_BOUND:g}x that, it never refuses a seam the arm can weld)")
         failures.append(Failure.at(location, "reach", far, bound, constraints.message(
             location, "", None, None, "", "check the drawing's units (--units for a mesh) and the work object's "

@@ -266,7 +266,7 @@ def test_a_300_m_seam_is_refused_before_it_is_sampled():
     assert failure.check == "reach" and failure.path == 1
     bound = reach_bound_m(cell)
     assert failure.threshold == pytest.approx(bound)
-    assert "out of any reach of the irb1400 with this tool, which reaches at most 2.16 m" in failure.message
+    assert "out of reach of the irb1400 with this tool in any configuration, which reaches at most 2.16 m" in failure.message
     # its length: the drawn segments' lengths summed by hand from the mm reading, times 1000
     mm = cad2robot.load(SAMPLES / "tjoint_labelled.obj")
     length_m = sum(float(np.linalg.norm(np.diff(s.points_m, axis=0), axis=1).sum()) for s in mm.paths[0].segments) * 1e3
@@ -280,7 +280,7 @@ def test_a_seam_inside_twice_the_bound_is_left_to_the_search():
     program = cad2robot.load(SAMPLES / "book_linear_weld.dxf")
     with pytest.raises(PlanningError) as caught:
         cad2robot.plan(program, cad2robot.load_cell("irb1400", wobj={"origin_mm": [3800.0, -350.0, 200.0]}))
-    assert caught.value.failures and all("out of any reach" not in f.message for f in caught.value.failures)
+    assert caught.value.failures and all("in any configuration" not in f.message for f in caught.value.failures)
 
 
 # ----------------------------------------------------------------------- near_seam, n log n
