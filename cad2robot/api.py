@@ -87,15 +87,17 @@ def load_cell(robot: str | None = None, path=None, **overrides):
     return read_cell(path, robot_name=robot, overrides=flat, target_schemas=registry.settings_schemas())
 
 
-def plan(program, cell, progress=None):
+def plan(program, cell, progress=None, *, max_plan_s: float | None = None):
     """Plan `program` for the cell's robot: every check on every sample, then the timed trajectory.
 
     `progress(done, total, what)` is called as paths are planned. Returns a `PlannedProgram`;
-    raises `PlanningError` listing every failure (nothing can be emitted from a failed plan).
+    raises `PlanningError` listing every failure (nothing can be emitted from a failed plan), and
+    when planning takes longer than `max_plan_s` (default 900 s, `compiler.deadline.MAX_PLAN_S`).
     """
-    from compiler import planner
+    from compiler import deadline, planner
 
-    return planner.plan(program, cell, progress=progress)
+    with deadline.limit(max_plan_s):  # planner.plan keeps the limit opened here
+        return planner.plan(program, cell, progress=progress)
 
 
 def default_target(robot) -> str:
@@ -159,7 +161,8 @@ class CompileOptions:
     `out_dir`: the folder of the program files. `report`, `trajectory`, `preview`: extra output
     paths (report.json, traj.csv, the preview page), None for none. `cache`: a folder of
     `cad2robot.cache` entries, None for no cache. `progress(done, total, what)` is called as paths
-    are planned; `warn(records)` with the drawing's `WarningRecord`s once it is read.
+    are planned; `warn(records)` with the drawing's `WarningRecord`s once it is read. `max_plan_s`:
+    planning stops (PlanningError, exit 3) after this many seconds; None for the default.
     """
 
     out_dir: str | Path = "."
@@ -169,6 +172,7 @@ class CompileOptions:
     cache: str | Path | None = None
     progress: Callable | None = None
     warn: Callable | None = None
+    max_plan_s: float | None = None  # the plan's time limit (`compiler.deadline`); None: its default
 
 
 def _one_record(kind, record, **given):
@@ -265,8 +269,8 @@ class CompiledFiles:
 
 
 def compile_files(path, cell, target: str | None = None, *, reading: ReaderOptions | None = None,
-                  emitting: EmitOptions | None = None, progress=None, warn=None, simulate: bool = False,
-                  force_target: bool = False, name: str | None = None, main: bool = False,
+                  emitting: EmitOptions | None = None, progress=None, warn=None, max_plan_s: float | None = None,
+                  simulate: bool = False, force_target: bool = False, name: str | None = None, main: bool = False,
                   reader_options: dict | None = None) -> CompiledFiles:
     """Load, plan and emit one drawing for a loaded `Cell`, writing nothing: the one code path of
     `compile` and of every `batch` job. The programs depend on the drawing's file name, not its folder.
@@ -284,7 +288,10 @@ def compile_files(path, cell, target: str | None = None, *, reading: ReaderOptio
     if warn is not None:
         warn(program.warnings)
     choose_target(cell.robot, emitting.target, emitting.force_target)  # a wrong target is said before a long plan
-    planned = plan(program, cell, progress=progress)
+    from compiler import deadline
+
+    with deadline.limit(max_plan_s):  # the plan below keeps it
+        planned = plan(program, cell, progress=progress)
     files = emit(planned, options=emitting)
     return CompiledFiles(files, report_text(planned.report, program.warnings).encode("utf-8"), planned)
 
@@ -344,7 +351,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
             cell_file=None, reading: ReaderOptions | None = None, emitting: EmitOptions | None = None,
             compiling: CompileOptions | None = None, simulate: bool = False, force_target: bool = False,
             name: str | None = None, main: bool = False, report=None, trajectory=None, preview=None, progress=None,
-            warn=None, cache=None, reader_options: dict | None = None) -> CompileResult:
+            warn=None, cache=None, max_plan_s: float | None = None, reader_options: dict | None = None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 
     Fail closed: when loading, planning or emitting fails nothing is written, and when writing one
@@ -353,7 +360,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
     read. The options are three records, `reading` (`ReaderOptions`), `emitting` (`EmitOptions`)
     and `compiling` (`CompileOptions`); or give their fields as keywords (`reader_options={...}` as
     `load` takes them; `target`, `simulate`, `force_target`, `name`, `main` as `emit` does; `out_dir`,
-    `report`, `trajectory`, `preview`, `progress`, `warn`, `cache`), each record built once.
+    `report`, `trajectory`, `preview`, `progress`, `warn`, `cache`, `max_plan_s`), each record built once.
     `warn` is called with the drawing's warning records once it is read, before anything is planned
     or written (on a cache hit: the stored ones). With `cache`, a hit writes the stored programs
     (and report) without planning; `trajectory` and `preview` need the plan, so with them the plan
@@ -368,7 +375,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
     emitting = _one_record(EmitOptions, emitting, target=target, simulate=simulate, force_target=force_target,
                            name=name, main=main)
     compiling = _one_record(CompileOptions, compiling, out_dir=out_dir, report=report, trajectory=trajectory,
-                            preview=preview, progress=progress, warn=warn, cache=cache)
+                            preview=preview, progress=progress, warn=warn, cache=cache, max_plan_s=max_plan_s)
     check_folder(compiling.out_dir, "-o")  # before planning: a file in the way is known at once
     if cell is None:
         cell = load_cell(robot, cell_file)
@@ -384,7 +391,7 @@ def compile(path, robot: str | None = None, target: str | None = None, out_dir="
             compiling.warn([WarningRecord.from_dict(w) for w in json.loads(entry.report).get("warnings", [])])
     else:
         result = compile_files(path, cell, reading=reading, emitting=emitting, progress=compiling.progress,
-                               warn=compiling.warn)
+                               warn=compiling.warn, max_plan_s=compiling.max_plan_s)
         if store is not None:
             store.put(key, result.programs, result.report)
     outputs: dict = {Path(compiling.out_dir) / file: data for file, data in result.programs.items()}

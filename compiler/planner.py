@@ -9,19 +9,20 @@ plan"), made by the same steps, for report.json, traj.csv and the preview; nothi
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 
 import numpy as np
 
-from compiler import constraints
+from compiler import constraints, deadline
 from compiler.bodies import build_scene, clearances
-from compiler.constraints import ConstraintSet
+from compiler.constraints import ConstraintSet, Role
 from compiler.diagnoses import name_gaps, restart_can_help, unit_hint
 from compiler.errors import PlanningError
 from compiler.motions import build_motions
 from compiler.path import build_path
 from compiler.program import Cell, FailedPlan, PlannedProgram
-from compiler.records import PlanReport, RestartReport
+from compiler.records import Failure, Location, PlanReport, RestartReport
 from compiler.report import build_report
 from compiler.restarts import MAX_PARTS, can_split, split_where_needed
 from compiler.search import choose_configurations
@@ -32,8 +33,16 @@ from importers.errors import InputError
 from importers.ir import WeldProgram
 
 
-def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
-    """Plan every path of `program` for the robot of `cell`; fail closed with every failure listed."""
+def plan(program: WeldProgram, cell: Cell, *, progress=None, max_plan_s: float | None = None) -> PlannedProgram:
+    """Plan every path of `program` for the robot of `cell`; fail closed with every failure listed.
+
+    `max_plan_s` (default compiler.deadline.MAX_PLAN_S): past it the plan stops with a PlanningError
+    that says where it was (the loops of every stage look at the deadline)."""
+    with deadline.limit(max_plan_s):
+        return _plan(program, cell, progress)
+
+
+def _plan(program: WeldProgram, cell: Cell, progress) -> PlannedProgram:
     settings = cell.settings
     timer = StageTimer()
     checks = constraints.bind(settings)
@@ -43,10 +52,11 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
                          file=program.source_file,
                          hint="put the seams on layers named like 'WELD 0 150 21.3 10 0' (`cad2robot inspect` lists "
                               "the layers read)")
+    _refuse_out_of_any_reach(program, cell, checks)
     # which side of open faces the torch works from, when nothing else says: the robot's
     side_hint = (np.linalg.inv(cell.wobj) @ np.array([0.0, 0.0, 0.0, 1.0]))[:3]
     with timer.measure("paths"):
-        paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+        paths = [_build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
     timer.count_samples(sum(len(pm.samples.s) for pm in paths))
     scene = build_scene(cell, program, checks)
     found = choose_configurations(paths, cell, progress=progress, timer=timer, scene=scene, checks=checks,
@@ -58,7 +68,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
         if split is not None:
             program, restarts, notes = split
             with timer.measure("paths"):
-                paths = [build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
+                paths = [_build_path(i, path, program, settings, side_hint) for i, path in enumerate(program.paths)]
             found = choose_configurations(paths, cell, progress=progress, timer=timer, scene=scene, checks=checks,
                                           show_failed=True)
     if progress is not None:
@@ -70,6 +80,7 @@ def plan(program: WeldProgram, cell: Cell, *, progress=None) -> PlannedProgram:
         raise _failed(so_far, "configuration search", found.failures,
                       offer=_restart_offer(splittable, tried=settings.allow_restarts))
 
+    deadline.check("joint moves")
     with timer.measure("transits"):
         transits, failures = plan_transits(cell, scene, program, joint_move_ends(cell, paths, found.solutions))
     so_far = replace(so_far, transits=tuple(transits))
@@ -118,8 +129,10 @@ def _timed(so_far: SoFar, paths, solutions, notes=None) -> Built:
     given for every move), their blocks and the trajectory sampled at the cell's time step."""
     timer, cell = so_far.timer, so_far.cell
     transits = so_far.transits if so_far.transits is not None and len(paths) == len(so_far.paths) else None
+    deadline.check("timing the motions")
     with timer.measure("motions"):
         motions, blocks = build_motions(cell, paths, solutions, timer, transits, notes=notes)
+    deadline.check("sampling the trajectory")
     with timer.measure("trajectory"):
         trajectory, timeline = sample_trajectory(blocks, cell.settings.time_step_s)
     return Built(tuple(motions), tuple(blocks), trajectory, timeline)
@@ -130,6 +143,66 @@ def _report(so_far: SoFar, built: Built | None, failures=(), stopped_at: str | N
                           None if built is None else built.blocks, None if built is None else built.timeline,
                           failures=failures, stopped_at=stopped_at)
     return replace(report, restarts=tuple(so_far.restarts)) if so_far.restarts else report
+
+
+def reach_bound_m(cell: Cell) -> float:
+    """m: no TCP of this arm and tool is ever further than this from the robot's base origin.
+
+    The triangle inequality along the OPW chain: the shoulder (a1, b, c1 from the base origin), the
+    upper arm c2, the forearm to the wrist centre (c3, a2), the wrist to the flange c4, the flange to
+    the TCP. A bound, not the data sheet's reach: it can never refuse a seam the arm can weld."""
+    g = cell.robot.geometry
+    return float(math.sqrt(g.a1**2 + g.b**2 + g.c1**2) + abs(g.c2) + math.hypot(g.c3, g.a2) + abs(g.c4)
+                 + np.linalg.norm(cell.tool.tcp[:3, 3]))
+
+
+# paths with a point this many times `reach_bound_m` from the base are refused before sampling; nearer
+# ones go to the search, whose reach check says where along the seam it leaves reach, with the
+# report of every segment (sampling them costs little: a seam within 2 x 2.2 m is at most metres long)
+REFUSE_BEYOND_BOUND = 2.0
+
+
+def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell, checks: ConstraintSet) -> None:
+    """PlanningError, before anything is sampled, for every path with a drawn point beyond
+    REFUSE_BEYOND_BOUND x `reach_bound_m` from the robot's base (a 300 m seam is not sampled,
+    searched and then refused)."""
+    bound = reach_bound_m(cell)
+    reach = checks.one(Role.REACH)
+    failures = []
+    for number, path in enumerate(program.paths, start=1):
+        far, far_at = 0.0, None
+        for k, seg in enumerate(path.segments):
+            p = np.asarray(seg.points_m, dtype=float).reshape(-1, 3)
+            if not len(p):
+                continue
+            d = np.linalg.norm(p @ cell.wobj[:3, :3].T + cell.wobj[:3, 3], axis=1)
+            if d.max() > far:
+                far, far_at = float(d.max()), k
+        if far <= REFUSE_BEYOND_BOUND * bound:
+            continue
+        seg = path.segments[far_at]
+        length = sum(float(np.linalg.norm(np.diff(np.asarray(s.points_m).reshape(-1, 3), axis=0), axis=1).sum())
+                     for s in path.segments)
+        head = f"{seg.source.file}:{seg.source.line}" if seg.source.line is not None else seg.source.file
+        where = f"{head} layer {seg.source.layer!r}, path {number} segment {far_at + 1} ({seg.kind.value})"
+        location = Location(number, far_at + 1, seg.kind.value, seg.source.layer, seg.source.line, None, where)
+        text = (f"the path ({length:.4g} m long) has a point {far:.4g} m from the robot's base: out of reach of the "
+                f"{cell.robot.name} with this tool in any configuration, which reaches at most {bound:.3g} m (its links and tool end to "
+                f"end; refused beyond {REFUSE_BEYOND_BOUND:g}x that, it never refuses a seam the arm can weld)")
+        failures.append(Failure.at(location, reach.name, far, bound, constraints.message(
+            location, "", None, None, "", "check the drawing's units (--units for a mesh) and the work object's "
+            "origin in the cell", text=text), unit="m"))
+    if failures:
+        count = len(failures)
+        more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
+        raise PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
+                            failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
+                                                                 failures=tuple(failures), planned=False))
+
+
+def _build_path(i, path, program, settings, side_hint):
+    deadline.check(f"sampling path {i + 1}")
+    return build_path(i, path, program, settings, side_hint)
 
 
 def _name(program) -> str:

@@ -12,7 +12,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from compiler import constraints
+from compiler import constraints, deadline
 from compiler.bodies import clearances, near_seam
 from compiler.constraints import CheckedValues, ConstraintSet, Role
 from compiler.path import ORIENT_LENGTH, PathSamples
@@ -451,6 +451,7 @@ def choose_configurations(paths, cell, *, progress=None, timer: StageTimer | Non
         ahead = _first_candidates_ahead(cell, checks, [pm for pm, _ in batch], found, q_prev, margin, timer, scene,
                                         near)
         for pm, _ in batch:
+            deadline.check(f"configuration search, path {pm.index + 1}")
             if progress is not None:
                 progress(pm.index, total, f"path {pm.index + 1}")
             if pm.failures:
@@ -461,7 +462,9 @@ def choose_configurations(paths, cell, *, progress=None, timer: StageTimer | Non
             chosen, first = None, None
             queue, tried, repairs = list(found[pm.index]), set(), 0
             k = -1
+            # bounded: each candidate is tried once (`tried`), the queue refilled at most MAX_COLLISION_REPAIRS times
             while queue:
+                deadline.check(f"configuration search, path {pm.index + 1}")
                 cand = queue.pop(0)
                 key = (cand.branch, cand.phi.tobytes())
                 if key in tried:

@@ -73,6 +73,7 @@ class Job:
     reading: ReaderOptions  # every reader option, as given (its workpieces as given: the worker's copies replace them)
     emitting: EmitOptions
     environment: tuple = ()  # (name, value or None) of OUTPUT_ENVIRONMENT, as this process has them
+    max_plan_s: float | None = None  # --max-plan-s: each job's own plan limit
 
 
 @dataclass(frozen=True)
@@ -155,7 +156,7 @@ def run_job(job: Job) -> JobResult:
             cell = pickle.loads(job.cell)
             reading = dataclasses.replace(job.reading, workpiece=tuple(workpieces))
             with _environment(dict(job.environment)):
-                out = compile_files(path, cell, reading=reading, emitting=job.emitting)
+                out = compile_files(path, cell, reading=reading, emitting=job.emitting, max_plan_s=job.max_plan_s)
         except Cad2RobotError as error:
             failures = tuple({k: (as_given(v) if isinstance(v, str) else v) for k, v in f.to_dict().items()}
                              for f in getattr(error, "failures", ()))
@@ -257,7 +258,7 @@ def _read_job(index: int, given: str, cell: bytes, reading: ReaderOptions, emitt
                          error=str(InputError("no such file", file=given, hint="check the path")))
     workpieces = tuple((w, Path(w).read_bytes()) for w in reading.workpiece)
     return Job(index, given, drawing, workpieces, cell, reading, emitting,
-               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT))
+               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT), args.max_plan_s)
 
 
 def _check_names(inputs: list[str]) -> None:

@@ -41,7 +41,7 @@ def run(args) -> int:
     progress = Progress()
     compiling = CompileOptions(out_dir=args.output_dir, report=args.report, trajectory=args.trajectory,
                                preview=args.preview, cache=args.cache, progress=progress,
-                               warn=lambda found: print_warnings("compile", found))
+                               warn=lambda found: print_warnings("compile", found), max_plan_s=args.max_plan_s)
     try:
         result = compile(args.file, cell=cell, reading=reading, emitting=emitting,
                          compiling=compiling)
