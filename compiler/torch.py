@@ -8,6 +8,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from scipy.spatial import cKDTree
 
 from cad2robot.core.curves import Arc, Composite, Curve, Line, Polyline
 # the planner and pathconfig take the frame helpers from here: one home for them, in spatial
@@ -66,13 +67,11 @@ def torch_frames(tangents, reference, work_angle: float, travel_angle: float):
 # --------------------------------------------------------------------------- workpiece faces
 
 
-def _closest_on_triangles(points: np.ndarray, tri: np.ndarray) -> np.ndarray:
-    """Distance of each point (N, 3) to each triangle (F, 3, 3) -> (N, F), vectorised.
+def _point_triangle_distance(p, a, b, c) -> np.ndarray:
+    """Distance of points p to triangles (a, b, c), elementwise over broadcast arrays (..., 3).
 
     Barycentric region test (Ericson, Real-Time Collision Detection, 5.1.5), written for arrays.
     """
-    p = points[:, None, :]
-    a, b, c = tri[None, :, 0], tri[None, :, 1], tri[None, :, 2]
     ab, ac, ap = b - a, c - a, p - a
     d1, d2 = np.sum(ab * ap, -1), np.sum(ac * ap, -1)
     bp = p - b
@@ -100,6 +99,34 @@ def _closest_on_triangles(points: np.ndarray, tri: np.ndarray) -> np.ndarray:
     closest = np.where(((d3 >= 0) & (d4 <= d3))[..., None], b, closest)
     closest = np.where(((d6 >= 0) & (d5 <= d6))[..., None], c, closest)
     return np.linalg.norm(p - closest, axis=-1)
+
+
+def adjacent_faces(points: np.ndarray, tri: np.ndarray, tolerance: float) -> np.ndarray:
+    """(N, F) bool: which triangles (F, 3, 3) lie within `tolerance` of each point (N, 3).
+
+    The exact point-triangle distance (barycentric regions, Ericson, Real-Time Collision Detection, 5.1.5), but only for the pairs a k-d tree of
+    the points finds inside each triangle's bounding sphere grown by the tolerance (a point within
+    the tolerance of a triangle is within it of the triangle's box, so inside that sphere): the cost
+    grows with the samples near each face, not with samples x faces.
+    """
+    n, f = len(points), len(tri)
+    out = np.zeros((n, f), dtype=bool)
+    if n == 0 or f == 0:
+        return out
+    lo, hi = tri.min(axis=1), tri.max(axis=1)
+    centre = 0.5 * (lo + hi)
+    # the sphere's radius with a margin for the rounding of the box and of the tree's own distances
+    radius = 0.5 * np.linalg.norm(hi - lo, axis=1) + tolerance
+    radius = radius * (1.0 + 1e-9) + 1e-12
+    near = cKDTree(points).query_ball_point(centre, radius)
+    counts = np.fromiter((len(k) for k in near), dtype=np.intp, count=f)
+    if counts.sum() == 0:
+        return out
+    rows = np.concatenate([np.asarray(k, dtype=np.intp) for k in near if k])
+    cols = np.repeat(np.arange(f), counts)
+    d = _point_triangle_distance(points[rows], tri[cols, 0], tri[cols, 1], tri[cols, 2])
+    out[rows, cols] = d <= tolerance
+    return out
 
 
 def _side(points: np.ndarray, origin: np.ndarray, direction: np.ndarray, tol: float) -> float:
@@ -158,7 +185,7 @@ def reference_directions(points, tangents, faces, tolerance: float, side_hint=No
     cand, normals = cand[good], normals[good] / area[good, None]
     if len(cand) == 0:
         return out, from_faces
-    adjacent = _closest_on_triangles(points, cand) <= tolerance
+    adjacent = adjacent_faces(points, cand, tolerance)
     hint = None if side_hint is None else np.asarray(side_hint, dtype=float)
     room = _RoomTest(faces)
     # stretches of samples next to the same faces, in seam order
