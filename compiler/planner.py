@@ -190,8 +190,8 @@ def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell, checks: Constrain
                 f"{cell.robot.name} with this tool in any configuration, which reaches at most {bound:.3g} m (its links and tool end to "
                 f"end; refused beyond {REFUSE_BEYOND_BOUND:g}x that, it never refuses a seam the arm can weld)")
         failures.append(Failure.at(location, reach.name, far, bound, constraints.message(
-            location, "", None, None, "", "check the drawing's units (--units for a mesh) and the work object's "
-            "origin in the cell", text=text), unit="m"))
+            location, "check the drawing's units (--units) and the work object's origin in the cell", text=text),
+            unit="m"))
     if failures:
         count = len(failures)
         more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""

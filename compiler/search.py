@@ -201,9 +201,10 @@ def solve_knots(robot, wobj, tcp, grids: list[KnotGrid], score_fn, *, timer: Sta
     return out
 
 
-def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, timer: StageTimer | None = None,
-               strict=True, search: KnotSolution | None = None) -> list[Candidate]:
-    """Branches with their best turn profile, best bottleneck first (unreachable branches left out).
+def candidates(cell, samples: PathSamples, score_fn, *, timer: StageTimer | None = None, strict=True,
+               search: KnotSolution | None = None) -> list[Candidate]:
+    """Branches with their best turn profile for the robot, tool and work object of `cell`, best
+    bottleneck first (unreachable branches left out).
 
     DP over knots (about one turn step of allowed turning apart) x turn grid, per branch: the value
     of a state is (smallest score so far, sum of scores); a move between knots may change the turn
@@ -212,8 +213,10 @@ def candidates(robot, wobj, tcp, samples: PathSamples, settings, score_fn, *, ti
     `strict=False` drops that rule: used only to explain why no configuration exists.
     `search`: the path's knot grid already solved by `solve_knots` (with the same `strict`).
     """
+    robot, settings = cell.robot, cell.settings
     if search is None:
-        (search,) = solve_knots(robot, wobj, tcp, [knot_search(samples, settings)], score_fn, timer=timer, strict=strict)
+        (search,) = solve_knots(robot, cell.wobj, cell.tool.tcp, [knot_search(samples, settings)], score_fn, timer=timer,
+                                strict=strict)
     return candidates_of(robot, settings, [(samples, search)], strict=strict)[0]
 
 
@@ -493,8 +496,7 @@ def choose_configurations(paths, cell, *, progress=None, timer: StageTimer | Non
                     repairs += 1
                     searches[pm.index] = repaired
                     with timer.measure("search"):
-                        queue = candidates(robot, cell.wobj, cell.tool.tcp, pm.samples, settings, score_fn,
-                                           timer=timer, search=repaired)
+                        queue = candidates(cell, pm.samples, score_fn, timer=timer, search=repaired)
             if chosen is None:
                 failures.extend(first.failures if first is not None else
                                 _no_configuration(pm, cell, checks, timer, scene, near.get(pm.index)))
@@ -552,8 +554,7 @@ def _solved_and_checked(pm, cell, checks: ConstraintSet, cand: Candidate, q_prev
 def _tried_without_the_speed_rule(pm, cell, checks, score_fn, q_prev, margin, timer, scene, near) -> Tried | None:
     """For a path no configuration covers: its best branch with the turn profile searched without the
     joint-speed rule between knots (so the robot can be shown where it fails), or None."""
-    found = candidates(cell.robot, cell.wobj, cell.tool.tcp, pm.samples, cell.settings, score_fn, timer=timer,
-                       strict=False)
+    found = candidates(cell, pm.samples, score_fn, timer=timer, strict=False)
     if not found:
         return None
     return _solved_and_checked(pm, cell, checks, found[0], q_prev, margin, timer, scene, near)
@@ -700,7 +701,7 @@ def _no_configuration(pm, cell, checks: ConstraintSet, timer: StageTimer, scene=
     if not out:
         # every sample is reachable: let the best branch flip, and let the checks say where and why
         score_fn = constraints.score_function(robot, settings, cap=SCORE_CAP)
-        found = candidates(robot, cell.wobj, cell.tool.tcp, smp, settings, score_fn, strict=False)
+        found = candidates(cell, smp, score_fn, strict=False)
         if found:
             attempt = _solved_and_checked(pm, cell, checks, found[0], cell.home_q, 0.0, timer, scene, near,
                                           weld_mask=np.ones(n, dtype=bool))

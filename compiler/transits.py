@@ -457,6 +457,6 @@ def plan_transits(cell, scene, program, ends: list[JointMoveEnds]) -> tuple[list
                 "" if sampling_planner_available() else
                 "; the sampling planner would try more: pip install 'cad2robot[planning]'")
         failures.append(Failure.at(location, worst.check.name, worst.value_mm, worst.threshold_mm, constraints.message(
-            location, "", None, None, "", hint, text=text)))
+            location, hint, text=text)))
         transits.append(None)
     return transits, failures

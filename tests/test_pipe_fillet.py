@@ -155,7 +155,7 @@ def test_the_turn_search_does_not_take_axis_1_round_through_180_deg():
     score = constraints.score_function(cell.robot, cell.settings, cap=search.SCORE_CAP)
     (found,) = search.solve_knots(cell.robot, cell.wobj, cell.tool.tcp, [search.knot_search(model.samples, cell.settings)],
                                   score)
-    offered = search.candidates(cell.robot, cell.wobj, cell.tool.tcp, model.samples, cell.settings, score, search=found)
+    offered = search.candidates(cell, model.samples, score, search=found)
     assert offered
     for cand in offered:
         b = list(found.branches).index(cand.branch)

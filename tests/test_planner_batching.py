@@ -62,8 +62,8 @@ def test_solved_search_gives_the_candidates_of_a_fresh_one():
     builds = [build_path(i, p, program, settings, np.zeros(3)) for i, p in enumerate(program.paths)]
     searches = solve_knots(robot, cell.wobj, cell.tool.tcp, [knot_search(b.samples, settings) for b in builds], score)
     for build, search in zip(builds, searches):
-        fresh = candidates(robot, cell.wobj, cell.tool.tcp, build.samples, settings, score)
-        shared = candidates(robot, cell.wobj, cell.tool.tcp, build.samples, settings, score, search=search)
+        fresh = candidates(cell, build.samples, score)
+        shared = candidates(cell, build.samples, score, search=search)
         assert fresh, "every seam here has a configuration"
         assert [(c.branch, c.score) for c in fresh] == [(c.branch, c.score) for c in shared]
         for a, b in zip(fresh, shared):

@@ -200,7 +200,7 @@ class Constraint:
                 axis: AxisReading | None = None, sample: int | None = None) -> Failure:
         hint = f"{detail}; {self.hint}" if detail else self.hint
         return Failure.at(location, self.name, value, threshold,
-                          message(location, self.what, value, threshold, self.unit, hint, sense=self.sense, axis=axis),
+                          message(location, hint, Measured(self.what, value, threshold, self.unit, self.sense, axis)),
                           unit=self.unit, axis=axis, sample=sample)
 
     def check(self, ctx, locate, groups=None, threshold=None) -> tuple[list[Failure], np.ndarray]:
@@ -249,8 +249,8 @@ class MarginConstraint(Constraint):
         """What the search says where a branch gives out and this margin is below its threshold at the
         branch's last sample: the path passes the singularity (`Role.NAMED_SINGULARITY`)."""
         return Failure.at(location, self.name, value, threshold, message(
-            location, self.what, value, threshold, self.unit,
-            self.hint + "; the path passes the singularity and would need a configuration change there"))
+            location, self.hint + "; the path passes the singularity and would need a configuration change there",
+            Measured(self.what, value, threshold, self.unit)))
 
 
 class ClearanceConstraint(Constraint):
@@ -278,21 +278,35 @@ class ClearanceConstraint(Constraint):
         return ctx.reachable
 
 
-def message(location: Location | None, what: str, value, threshold, unit: str, hint: str, text: str | None = None,
-            sense: Sense = Sense.MIN, axis: AxisReading | None = None) -> str:
-    """A failure's one line: where, what (value against threshold, or `text`; the axis it is about), and what to do."""
-    if text is None:
-        u = f" {unit}" if unit and unit != "ratio" else ""
-        if value is None:
-            text = f"{what} out of reach"
-        elif unit == "ratio":
-            text = f"{what} is {value * 100:.0f}%, above the allowed {threshold * 100:.0f}%"
-        elif sense == Sense.MAX:
-            text = f"{what} is {value:.3g}{u}, above the allowed {threshold:.3g}{u}"
+@dataclass(frozen=True)
+class Measured:
+    """What a failure's message says was measured: the check's words, its value against its threshold
+    (in `unit`; value None: out of reach), which side is allowed, and the axis it is about."""
+
+    what: str
+    value: float | None
+    threshold: float | None
+    unit: str
+    sense: Sense = Sense.MIN
+    axis: AxisReading | None = None
+
+    def text(self) -> str:
+        u = f" {self.unit}" if self.unit and self.unit != "ratio" else ""
+        if self.value is None:
+            text = f"{self.what} out of reach"
+        elif self.unit == "ratio":
+            text = f"{self.what} is {self.value * 100:.0f}%, above the allowed {self.threshold * 100:.0f}%"
+        elif self.sense == Sense.MAX:
+            text = f"{self.what} is {self.value:.3g}{u}, above the allowed {self.threshold:.3g}{u}"
         else:
-            text = f"{what} is {value:.3g}{u}, below the threshold {threshold:.3g}{u}"
-    if axis is not None:
-        text = f"{text}: {axis.text()}"
+            text = f"{self.what} is {self.value:.3g}{u}, below the threshold {self.threshold:.3g}{u}"
+        return text if self.axis is None else f"{text}: {self.axis.text()}"
+
+
+def message(location: Location | None, hint: str, measured: Measured | None = None, text: str | None = None) -> str:
+    """A failure's one line: where, what (the `measured` value against its threshold, or `text`), and what to do."""
+    if text is None:
+        text = measured.text() if measured is not None else ""
     where = location.where if location is not None else ""
     return f"{where}: {text} ({hint})" if where else f"{text} ({hint})"
 

@@ -36,7 +36,7 @@ class Configuration(Constraint):
         return self._failure(location, "no configuration", NONE_HINT)
 
     def _failure(self, location: Location, text: str, hint: str) -> Failure:
-        return Failure.at(location, self.name, None, None, message(location, "", None, None, "", hint, text=text))
+        return Failure.at(location, self.name, None, None, message(location, hint, text=text))
 
 
 CONSTRAINT = Configuration()

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from compiler.constraints import PATH, Constraint, Role, message, runs
+from compiler.constraints import PATH, Constraint, Measured, Role, message, runs
 from compiler.records import Failure
 
 NO_CONFIGURATION_HINT = "move the work object closer to the robot, or change the torch angles or the tool"
@@ -32,7 +32,7 @@ class Reach(Constraint):
     def unreached(self, reached_by_any: np.ndarray, locate, groups=None) -> list[Failure]:
         """One failure per stretch of samples that no configuration (no branch, no turn) reaches."""
         return [Failure.at(locate(a), self.name, None, None,
-                           message(locate(a), self.what, None, None, "", NO_CONFIGURATION_HINT))
+                           message(locate(a), NO_CONFIGURATION_HINT, Measured(self.what, None, None, "")))
                 for a, _ in runs(~reached_by_any, groups)]
 
 
