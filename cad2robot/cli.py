@@ -24,11 +24,9 @@ COMMANDS = {
     "preview": ("cad2robot.commands.preview", "show the part, the seams and the robot in a browser"),
 }
 
+# the exit codes of the README's table that no stage error carries (each error class has its own `exit_code`)
 EXIT_OK = 0
-EXIT_INTERNAL = 1
 EXIT_BAD_INPUT = 2
-EXIT_PLANNING_FAILED = 3
-EXIT_EMIT_FAILED = 4
 
 
 def _version() -> str:
@@ -52,12 +50,7 @@ def build_parser() -> tuple[argparse.ArgumentParser, dict]:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     modules = {}
     for name, (module_name, help_text) in COMMANDS.items():
-        try:
-            module = importlib.import_module(module_name)
-        except ModuleNotFoundError as error:
-            if error.name != module_name:
-                raise
-            continue  # command not built yet
+        module = importlib.import_module(module_name)
         modules[name] = module
         command_parser = sub.add_parser(name, help=help_text, description=help_text)
         module.add_arguments(command_parser)

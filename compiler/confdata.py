@@ -29,7 +29,7 @@ def quadrant(angle) -> np.ndarray:
 def abb_confdata(robot: Robot, q):
     """ABB confdata of joint vector(s) q: (6,) -> (cf1, cf4, cf6, cfx) ints, (N, 6) -> (N, 4) ints.
 
-    RAPID reference manual (data type confdata; REFERENCE.md section 7): cf1, cf4, cf6 are the
+    RAPID reference manual (data type confdata; docs/sources.md section 7): cf1, cf4, cf6 are the
     quadrants of axes 1, 4 and 6, quadrant n covering [n*90, (n+1)*90) deg, negative for
     negative angles (-90..0 deg is -1). cfx as IRC5 defines it for 6-axis arms:
     4 * (wrist centre behind axis 1) + 2 * (wrist centre behind the lower arm) + (axis 5 < 0),
@@ -68,7 +68,7 @@ def _r_axis_flip(angle: np.ndarray) -> np.ndarray:
 def yaskawa_rconf(robot: Robot, q):
     """Yaskawa RCONF of joint vector(s) q (S L U R B T): (6,) -> tuple of 8 ints, (N, 6) -> (N, 8).
 
-    Field order as `///RCONF l,m,n,o,p,q,0,0` of NX100 job files (REFERENCE.md section 7;
+    Field order as `///RCONF l,m,n,o,p,q,0,0` of NX100 job files (docs/sources.md section 7;
     NX100 Operator's Manual 149235-1CD, section 3.9 "Manipulator Types"):
 
     l  0 = flip, 1 = no flip: by the R-axis position (NX100 manual): flip for R in (-90, 90]
@@ -83,7 +83,7 @@ def yaskawa_rconf(robot: Robot, q):
        separates the IK solutions, and the two readings differ only for poses whose TCP and
        wrist centre lie on opposite sides of the S axis (avoid those or verify on the pendant).
     o, p, q  1 when the R, T, S axis angle is 180 deg or more in magnitude (|angle| >= 180),
-       else 0: the sign-free reading of REFERENCE.md's "angle >= 180 deg" that tells the two
+       else 0: the sign-free reading of docs/sources.md's "angle >= 180 deg" that tells the two
        whole-turn alternatives of an axis apart (e.g. R = 100 and R = -260 deg). Never negative.
     The last two fields are unused on the NX100 and written 0.
     """

@@ -245,7 +245,7 @@ def _flange_gather(flange_rotation: np.ndarray):
 
 def _elbow_can_be_inside(g: OPWGeometry, elbow: int, sign: float, offset: float, limits) -> bool:
     """Whether any axis 3 value of this elbow branch lies inside axis 3's limits. The elbow-
-    down branch of most ABB arms never does (REFERENCE.md section 3): its wrist is not solved.
+    down branch of most ABB arms never does (docs/sources.md section 3): its wrist is not solved.
     Sampled every 0.05 deg against limits widened by 0.1 deg, so it errs towards solving."""
     gamma = np.linspace(0.0, np.pi, 3601)
     q3m = (gamma if elbow == 0 else -gamma) - g.forearm_angle

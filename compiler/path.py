@@ -57,7 +57,7 @@ class Piece:
     p: np.ndarray  # (n, 3)
     tangent: np.ndarray  # (n, 3)
     s: np.ndarray  # (n,) local path parameter
-    speed: float  # m/s, the label's (the search may slow arc-off pieces: compiler.search.AirSpeeds)
+    speed: float  # m/s, the label's (the search may slow arc-off pieces: `Solution.speeds` of compiler.search)
     arc_on: bool
     zone_end: float  # m, zone at the piece's last target
     seg_offset: float  # distance of the piece start from its segment's start

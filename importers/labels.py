@@ -1,6 +1,6 @@
 """WELD layer labels: `WELD <type> <current> <voltage> [<wire_feed>] <speed> <zone>` -> `WeldLabel`.
 
-The grammar of REFERENCE.md section 1; values are stored in SI (speed m/s, zone m).
+The grammar of docs/sources.md section 1; values are stored in SI (speed m/s, zone m).
 """
 
 from __future__ import annotations

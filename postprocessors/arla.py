@@ -23,7 +23,7 @@ wait while endwhile switch case endswitch
 """.split())
 
 # The basic S3 controller has 16 digital inputs and 16 outputs and no analog output
-# (REFERENCE.md section 7). Defaults used when the cell keeps the I/O-flavour names of an IRC5.
+# (docs/sources.md section 7). Defaults used when the cell keeps the I/O-flavour names of an IRC5.
 DEFAULT_ARC_OUTPUT = 8
 DEFAULT_ARC_INPUT = 8
 SCHEDULE_OUTPUTS = (9, 10, 11, 12)  # binary weld-schedule number, DO9 = least significant bit

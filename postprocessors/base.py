@@ -63,7 +63,6 @@ def quaternion(rotation: np.ndarray) -> np.ndarray:
     Shepperd's method: take the largest of the four squared components first, so that no
     division by a small number happens whatever the rotation.
     """
-    # imported here, not at the top: the module head is being reworked in parallel (hoist it after the merge)
     return quaternion_wxyz(rotation)
 
 
@@ -237,7 +236,7 @@ class Emitter:
 
     # a move shorter than this does not count as a place the zone could cut past: a corner's
     # reorientation in place (0 mm), or a step across a gap the reader joined (under --join-tol-mm);
-    # it is the repeatability of the family's arms (0.1 mm, the IRB 1500's: REFERENCE.md section 5)
+    # it is the repeatability of the family's arms (0.1 mm, the IRB 1500's: docs/sources.md section 5)
     IN_PLACE_MM = 0.1
 
     def zone_problems(self) -> list[ZoneError]:

@@ -1,6 +1,6 @@
 """Yaskawa INFORM job files (`.JBI`) for the NX100 controller.
 
-Layout from REFERENCE.md section 7 and the public sources listed below (job data format, arc welding instructions).
+Layout from docs/sources.md section 7 and the public sources listed below (job data format, arc welding instructions).
 """
 
 from __future__ import annotations
@@ -35,9 +35,9 @@ from .lowering import ArcChange, ArcOn, Move, MotionStep, Step
 #   [IMD] industrialmonitordirect.com knowledge base, "Yaskawa robot PL accuracy" and "NX100 out of
 #       reach error" (MOVL V= in mm/s; PL1..8 set by parameters S1CxG033..S1CxG040).
 
-# NX100 job names hold at most 8 characters (REFERENCE.md section 7; [RDK] cuts CALL JOB names to 8).
+# NX100 job names hold at most 8 characters (docs/sources.md section 7; [RDK] cuts CALL JOB names to 8).
 NAME_LENGTH = 8
-# The comment instruction (') and ///COMM: 32 characters (REFERENCE.md; the NX100 manual's COMMENT
+# The comment instruction (') and ///COMM: 32 characters (docs/sources.md; the NX100 manual's COMMENT
 # limit as commonly quoted). A controller-written ///COMM of 31 characters is in [RDK]; [RDK] itself
 # wraps comments at 29, so 32 is the upper end of what is known to load.
 COMMENT_LENGTH = 32
@@ -58,7 +58,7 @@ VOLTAGE_RANGE_V = (0.1, 50.0)
 # VJ= is a share of the joint speed limits, 0.01..100.00 % with two decimals ([INF] part 4, [RDK]).
 VJ_RANGE = (0.01, 100.0)
 # V= is the TCP speed with one decimal ([INF] part 4, [IMD], [RDK] `V=100.0`) in the controller's
-# linear-speed unit, a pendant setting the job cannot state (REFERENCE.md section 8): mm/s, cm/min,
+# linear-speed unit, a pendant setting the job cannot state (docs/sources.md section 8): mm/s, cm/min,
 # mm/min or in/min. [RDK] always writes cm/min (speed_mm_s * 60 / 10). The cell names the unit
 # ([targets.inform] speed_unit); the default mm/s is said in the job's first comment. Numbers per
 # mm/s, exact: 1 mm/s = 6 cm/min = 60 mm/min = 60 / 25.4 in/min.
@@ -74,7 +74,6 @@ def yaskawa_angles_deg(rotation: np.ndarray) -> np.ndarray:
     defined: Rx is then written as 0. Source: Roboception rc_visard manual, "Yaskawa pose
     format" (doc.rc-visard.com): rotation order x-y-z, computed as r_z(Rz) r_y(Ry) r_x(Rx).
     """
-    # imported here, not at the top: the module head is being reworked in parallel (hoist it after the merge)
     rz, ry, rx = euler_zyx(rotation)
     angles = rad_to_deg(np.array([rx, ry, rz]))
     # -180 and +180 deg are one angle; atan2 picks by the sign of a zero: write +180 always
@@ -131,7 +130,7 @@ class InformEmitter(Emitter):
     comment_forbidden = "'"  # a comment is ' to the end of the line: keep the text free of more
     max_identifier = NAME_LENGTH
     upper_names = True
-    # //NAME: 8 characters (REFERENCE.md section 7), capitals ([RDK]'s and the controller's jobs);
+    # //NAME: 8 characters (docs/sources.md section 7), capitals ([RDK]'s and the controller's jobs);
     # 8 leave no room for _SIM: the simulation's job ends in _S
     name_rules = text.NameRules(NAME_LENGTH, upper=True, simulate_suffix="_S", what="NX100 job name")
     settings_schema = {

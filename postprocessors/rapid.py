@@ -1,6 +1,6 @@
 """ABB RAPID: one MODULE per program for IRC5 (`rapid`), and the S4C+ variant (`rapid-s4c`).
 
-Formats from REFERENCE.md section 7 and ABB's "Technical reference manual - RAPID Instructions, Functions and Data types".
+Formats from docs/sources.md section 7 and ABB's "Technical reference manual - RAPID Instructions, Functions and Data types".
 """
 
 from __future__ import annotations
@@ -477,7 +477,7 @@ class RapidEmitter(Emitter):
         lines.append(f"MODULE {self.module_name}")
         lines += [self.decl_comment(c) for c in self.header_comments()]
         lines += self.declarations()
-        # the program is a procedure of its own name: a task already has its main (REFERENCE.md section 8)
+        # the program is a procedure of its own name: a task already has its main (docs/sources.md section 8)
         lines += ["", f"{INDENT}PROC {self.program_name}()"]
         # the operator sees what runs: the drawing's name as a string (quotes and backslashes doubled)
         title = ("SIMULATION, arc off: " if self.simulate else "cad2robot: ") + self.planned.name
@@ -507,7 +507,7 @@ class RapidS4CEmitter(RapidEmitter):
 
     def arcware_problems(self):
         # S4C+ Arcware (RobotWare 3/4) is ArcL\On / ArcL / ArcL\Off with seamdata / welddata of its
-        # own layout (REFERENCE.md section 8), which no manual here gives: refused, not guessed
+        # own layout (docs/sources.md section 8), which no manual here gives: refused, not guessed
         return [EmitError("Arcware on the S4C+ (RobotWare 3/4: ArcL\\On, ArcL, ArcL\\Off with its own seamdata and "
                           "welddata) is not written: its data layout is not known here, and the IRC5 instructions "
                           "(ArcLStart, ArcLEnd) do not load on an S4C+",

@@ -21,7 +21,7 @@ from cad2robot.core.curves import Ellipse
 CORPUS = Path(os.environ.get("CAD2ROBOT_DXF_CORPUS") or Path(__file__).resolve().parents[2] / "shared" / "dxf-corpus")
 TRUTH = sorted((CORPUS / "truth").glob("*.json")) if (CORPUS / "truth").is_dir() else []
 
-# Files the reference reader read, but which the project refuses on purpose (REFERENCE.md
+# Files the reference reader read, but which the project refuses on purpose (docs/sources.md
 # section 6 and the reader's contract): the words the InputError must contain, and why.
 REFUSED = {
     "acad_bin_dxf_r12.dxf": (("binary DXF", "ASCII DXF"), "binary DXF is rejected with advice, not read"),

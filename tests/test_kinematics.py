@@ -1,4 +1,4 @@
-"""Closed-form kinematics against independent oracles: the REFERENCE DH table, pinocchio, finite differences."""
+"""Closed-form kinematics against independent oracles: the docs/sources.md DH table, pinocchio, finite differences."""
 
 from __future__ import annotations
 
@@ -33,11 +33,11 @@ def pose_errors(Ta, Tb):
     return np.linalg.norm(Ta[..., :3, 3] - Tb[..., :3, 3], axis=-1), rotation_angle(Ta[..., :3, :3], Tb[..., :3, :3])
 
 
-# ------------------------------------------------------------------- IRB1400: REFERENCE.md section 2
+# ------------------------------------------------------------------- IRB1400: docs/sources.md section 2
 
 
 def craig_dh_fk(q_abb):
-    """FK from REFERENCE.md's modified DH table (Craig), written independently of the model."""
+    """FK from docs/sources.md's modified DH table (Craig), written independently of the model."""
     S = np.array([1, -1, -1, 1, -1, 1.0])
     alpha = np.array([0, 90, 0, 90, -90, 90]) * DEG
     a = np.array([0, 150, 600, 120, 0, 0]) * 1e-3
@@ -102,7 +102,7 @@ def test_irb1400_jacobian_at_zeros_is_the_reference_matrix():
         dtype=float,
     )
     reference[:3] *= 1e-3  # mm/rad -> m/rad
-    S = np.array([1, -1, -1, 1, -1, 1.0])  # REFERENCE gives it in DH joint directions
+    S = np.array([1, -1, -1, 1, -1, 1.0])  # docs/sources.md gives it in DH joint directions
     np.testing.assert_allclose(robot.jacobian(np.zeros(6)) * S, reference, atol=1e-12)
 
 
@@ -162,7 +162,7 @@ def test_link_frames_end_in_fk_bit_for_bit(robot):
 
 
 def test_link_frames_by_hand_irb1400_at_zeros():
-    # REFERENCE.md section 2: axis 2 at (150, 0, 475) mm, axis 3 600 mm above it, the wrist centre
+    # docs/sources.md section 2: axis 2 at (150, 0, 475) mm, axis 3 600 mm above it, the wrist centre
     # 120 mm higher and 720 mm forward, tool0 85 mm further with z forward
     frames = get_robot("irb1400").link_frames(np.zeros(6))
     origins = frames[:, :3, 3] * 1e3
@@ -472,7 +472,7 @@ def test_solutions_near_the_shoulder_singularity_meet_the_pose(offset_m):
 
 
 def test_irb1400_elbow_down_branches_are_outside_j3():
-    # REFERENCE.md section 3: the stretched arm lies outside J3's range, so the other elbow
+    # docs/sources.md section 3: the stretched arm lies outside J3's range, so the other elbow
     # solution (wrist centre behind the lower arm) never is inside the limits
     robot = get_robot("irb1400")
     Q = robot.ik(robot.fk(random_q(robot, N, seed=15)))

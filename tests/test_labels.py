@@ -1,4 +1,4 @@
-"""WELD label grammar: the forms REFERENCE.md section 1 allows and every error it must give."""
+"""WELD label grammar: the forms docs/sources.md section 1 allows and every error it must give."""
 
 from __future__ import annotations
 

@@ -67,7 +67,7 @@ def test_elbow_singularity_has_zero_margin_even_outside_the_range(name):
     g = robot.geometry
     shoulder = np.array([g.a1 * np.cos(0.1), g.a1 * np.sin(0.1), g.c1])
     assert np.linalg.norm(robot.wrist_center(q) - shoulder) == pytest.approx(g.c2 + g.forearm_length)
-    if name in ("irb1400", "irb1500"):  # REFERENCE.md section 3: outside J3's range
+    if name in ("irb1400", "irb1500"):  # docs/sources.md section 3: outside J3's range
         assert m["joint_limit_deg"][2] < 0
 
 

@@ -21,7 +21,7 @@ from postprocessors.errors import OptionError
 
 SAMPLE = Path(__file__).parent.parent / "samples" / "book_linear_weld.dxf"
 
-# target -> (robot, the rule as a regular expression: REFERENCE.md section 7 and docs/postprocessors.md)
+# target -> (robot, the rule as a regular expression: docs/sources.md section 7 and docs/postprocessors.md)
 RULES = {
     "rapid": ("irb140", r"[A-Za-z][A-Za-z0-9_]{0,27}"),  # 32 with MOD_ before it
     "rapid-s4c": ("irb1400", r"[A-Za-z][A-Za-z0-9_]{0,11}"),  # 16 with MOD_

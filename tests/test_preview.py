@@ -230,7 +230,7 @@ def test_bodies_move_with_the_kinematics_link_frames(plan, scene):
 
 
 def test_home_pose_by_hand(plan):
-    # all axes zero: tool0 at (955, 0, 1195) mm, z forward (REFERENCE.md section 2)
+    # all axes zero: tool0 at (955, 0, 1195) mm, z forward (docs/sources.md section 2)
     poses = plan.robot.link_frames(np.zeros(6))[1:]
     np.testing.assert_allclose(poses[6, :3, 3], [0.955, 0.0, 1.195], atol=1e-12)
     np.testing.assert_allclose(poses[6, :3, 2], [1.0, 0.0, 0.0], atol=1e-12)

@@ -8,13 +8,13 @@ the project's kinematics. A wrong OPW value, sign, joint direction or flange tur
 moves the flange of `Robot.fk` away from this table.
 
 Sources (mm):
-- IRB 1400: REFERENCE.md section 2 (Pires 2007): DH 475 / 150 / 600 / 120 / 720 / 85; tool0 at
+- IRB 1400: docs/sources.md section 2 (Pires 2007): DH 475 / 150 / 600 / 120 / 720 / 85; tool0 at
   (955, 0, 1195) at zeros, z forward, x down; axes 2, 3, 5 about +Y (the ABB directions).
 - IRB 1500: no data sheet was found (robots.toml); its documented assumption is the IRB 1400's arm,
   so its table is the IRB 1400's: a change to one of the two without the other fails here.
 - IRB 140: the data-sheet figures as quoted by P. Corke's Robotics Toolbox (models/DH/IRB140.py:
   d1 352, a1 70, a2 360, d4 380, d6 65) and ABB's RobotStudio SDK example (axis 2 at x 70 / z 352,
-  axes 3 and 4 at z 712); reach 810 mm to the wrist centre (REFERENCE.md section 5). Cross-check:
+  axes 3 and 4 at z 712); reach 810 mm to the wrist centre (docs/sources.md section 5). Cross-check:
   ROS-Industrial abb_irb140_support irb140_macro.xacro (copy in solid-sinusoid/abb_irb140_packages):
   joint origins (0,0,90.3), (70,0,263), (0,0,360), (218.5,0,0), (161.5,0,0), (10,0,0), tool0 52.56
   further: within 4 mm of the data-sheet table everywhere (1.3 mm at axis 2, 2.4 mm at the flange).
@@ -36,7 +36,7 @@ from compiler.robots import get_robot, list_robots
 DEG = np.pi / 180
 X, Y, Z = np.eye(3)
 # tool0 rotations at zeros, columns = tool x, y, z in the base frame
-ABB_TOOL0 = np.column_stack([-Z, Y, X])  # z forward, x down (REFERENCE.md section 2)
+ABB_TOOL0 = np.column_stack([-Z, Y, X])  # z forward, x down (docs/sources.md section 2)
 YASKAWA_TOOL0 = np.column_stack([Z, -Y, X])  # z forward, x up (motoman GP7 link_6_t -> tool0)
 
 # (point on the axis mm, positive direction) per joint at zeros, then tool0 (position mm, rotation)
@@ -194,7 +194,7 @@ def test_irb140_reach_pose_by_hand():
 # ----------------------------------------------------------------------- ranges and speeds
 # deg and deg/s, copied by hand from the sources robots.toml cites for each robot
 LIMITS = {
-    # REFERENCE.md section 2
+    # docs/sources.md section 2
     "irb1400": ([(-170, 170), (-70, 70), (-65, 70), (-150, 150), (-115, 115), (-300, 300)],
                 [110, 110, 110, 280, 280, 280]),
     # ROS-Industrial abb_irb140_support (ABB data sheet values): 3.1416, -1.5708/1.91986, -4.01426/0.872665 ... rad

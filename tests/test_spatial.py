@@ -82,7 +82,7 @@ def test_quaternion_sign_rule_w_first_then_first_non_zero():
 
 
 def test_abb_tool0_at_zeros_by_hand():
-    # REFERENCE.md section 2: tool0 of the IRB 1400 at all zeros, 90 deg about y: [0.7071068, 0, 0.7071068, 0]
+    # docs/sources.md section 2: tool0 of the IRB 1400 at all zeros, 90 deg about y: [0.7071068, 0, 0.7071068, 0]
     q = spatial.quaternion_wxyz(spatial.rot_y(math.pi / 2))
     np.testing.assert_allclose(q, [math.sqrt(0.5), 0, math.sqrt(0.5), 0], atol=1e-16)
     assert ",".join(f"{v:.7f}" for v in q) == "0.7071068,0.0000000,0.7071068,0.0000000"

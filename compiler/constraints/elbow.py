@@ -1,6 +1,6 @@
 """Elbow singularity margin: the forearm stays this far from stretched out (the workspace boundary).
 
-REFERENCE.md section 3; the margin itself is computed in compiler/margins.py.
+docs/sources.md section 3; the margin itself is computed in compiler/margins.py.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """Shoulder singularity margin: the wrist centre stays this far from axis 1.
 
-REFERENCE.md section 3; the margin itself is computed in compiler/margins.py.
+docs/sources.md section 3; the margin itself is computed in compiler/margins.py.
 """
 
 from __future__ import annotations

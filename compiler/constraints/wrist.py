@@ -1,6 +1,6 @@
 """Wrist singularity margin: |axis 5| stays this far from 0, where axes 4 and 6 line up.
 
-REFERENCE.md section 3; the margin itself is computed in compiler/margins.py.
+docs/sources.md section 3; the margin itself is computed in compiler/margins.py.
 """
 
 from __future__ import annotations

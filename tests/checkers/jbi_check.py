@@ -1,4 +1,4 @@
-"""Strict structural checker of Yaskawa NX100 `.JBI` job files (REFERENCE.md section 7).
+"""Strict structural checker of Yaskawa NX100 `.JBI` job files (docs/sources.md section 7).
 
 `check(data) -> list of error strings`; `parse(data) -> Job` for tests that re-read positions and instructions.
 """

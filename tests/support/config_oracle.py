@@ -1,7 +1,7 @@
 """Configuration numbers of a joint vector worked out independently of compiler/confdata.py.
 
 Written from the controller documents' definitions (RAPID confdata; NX100 manual "Manipulator
-Types", REFERENCE.md section 7) on pinocchio's joint placements: the read-back tests compare the
+Types", docs/sources.md section 7) on pinocchio's joint placements: the read-back tests compare the
 emitted confdata / RCONF with these, and tests/test_config_table.py checks these against a
 table of joint vectors whose numbers were worked out by hand.
 """
