@@ -118,35 +118,89 @@ def bodies(vertices: np.ndarray, faces: np.ndarray, names: list[str]) -> list[Pa
     return out
 
 
-def _open_edges(faces: np.ndarray) -> int:
-    """Edges not shared by exactly one other face turned the other way (0 for a closed solid)."""
-    half = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    forward = {tuple(e) for e in half.tolist()}
-    return sum(1 for a, b in forward if (b, a) not in forward) + (len(half) - len(forward))
+@dataclass(frozen=True)
+class EdgeDefects:
+    """What keeps a part's faces from bounding a solid, counted on its undirected edges."""
+
+    open: int  # edges of one face only: a hole in the surface
+    non_manifold: int  # edges of three faces or more: fins, or bodies that touch along an edge
+    misturned: int  # edges of two faces that run the same way along it: a face turned inside out
+
+    def __bool__(self) -> bool:
+        return bool(self.open or self.non_manifold or self.misturned)
+
+    def describe(self) -> str:
+        said = []
+        if self.open:
+            said.append(f"{self.open} open edge(s), each on one face only")
+        if self.non_manifold:
+            said.append(f"{self.non_manifold} non-manifold edge(s), each on three faces or more")
+        if self.misturned:
+            said.append(f"{self.misturned} edge(s) between faces turned opposite ways")
+        return ", ".join(said)
+
+
+def edge_defects(faces: np.ndarray) -> EdgeDefects:
+    """The edges of `faces` (F, 3) that a closed, consistently turned surface cannot have.
+
+    Counted here rather than left to manifold3d, whose versions differ in how they refuse such a
+    mesh (a status of `NotManifold` up to 3.x, a `ManifoldError` raised by the constructor in 4.x)
+    and say neither which edges nor how many.
+    """
+    faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    # a face that names one vertex twice has no area and no edge; manifold3d drops it as well
+    faces = faces[(faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 2] != faces[:, 0])]
+    start = faces.reshape(-1)
+    end = faces[:, [1, 2, 0]].reshape(-1)
+    undirected = np.sort(np.stack([start, end], axis=1), axis=1)
+    edges, edge_of, uses = np.unique(undirected, axis=0, return_inverse=True, return_counts=True)
+    edge_of = edge_of.reshape(-1)
+    # of an edge's two faces, one runs it from its lower vertex up, the other down: +1 and -1
+    upward = np.where(start < end, 1, -1)
+    turn = np.zeros(len(edges), dtype=np.int64)
+    np.add.at(turn, edge_of, upward)
+    two = uses == 2
+    return EdgeDefects(open=int(np.count_nonzero(uses == 1)), non_manifold=int(np.count_nonzero(uses > 2)),
+                       misturned=int(np.count_nonzero(two & (turn != 0))))
+
+
+def _refuse_open(part: Part, what: str, file: str):
+    return InputError(
+        f"part {part.name!r} is not a closed solid ({what}), so no seam can be found on it",
+        file=file,
+        hint="close the mesh so that every edge joins exactly two faces turned the same way, or give "
+             "the file as --workpiece, which needs no inside, and draw the seams as WELD-labelled lines",
+    )
 
 
 def _manifold(part: Part, file: str):
     import manifold3d
 
+    defects = edge_defects(part.faces)
+    if defects:
+        raise _refuse_open(part, defects.describe(), file)
     grown = _grown(np.asarray(part.vertices, dtype=np.float64), np.asarray(part.faces), _TOUCH_MM)
     mesh = manifold3d.Mesh64(
         vert_properties=np.ascontiguousarray(grown, dtype=np.float64),
         tri_verts=np.ascontiguousarray(part.faces, dtype=np.uint32),
     )
-    solid = manifold3d.Manifold(mesh)
+    try:
+        solid = manifold3d.Manifold(mesh)
+    except _manifold_errors(manifold3d) as error:
+        raise _refuse_open(part, f"manifold3d says {error}", file) from None
     status = solid.status()
     if status != manifold3d.Error.NoError or solid.is_empty():
-        gaps = _open_edges(part.faces)
-        what = f"{gaps} open or repeated edge(s)" if gaps else f"manifold3d says {status.name}"
-        raise InputError(
-            f"part {part.name!r} is not a closed solid ({what}), so no seam can be found on it",
-            file=file,
-            hint="export each part as a closed (watertight) body, or draw the seams as WELD-labelled lines",
-        )
+        raise _refuse_open(part, f"manifold3d says {status.name}", file)
     if solid.volume() <= 0:
         raise InputError(f"part {part.name!r} is turned inside out (its volume is not positive)", file=file,
                          hint="export the part with its faces pointing outwards")
     return solid.as_original()
+
+
+def _manifold_errors(manifold3d) -> tuple[type[BaseException], ...]:
+    """What manifold3d raises for a mesh it refuses (4.x); before 4.0 it only sets a status."""
+    error = getattr(manifold3d, "ManifoldError", None)
+    return (error,) if isinstance(error, type) else ()
 
 
 def _grown(vertices: np.ndarray, faces: np.ndarray, offset: float) -> np.ndarray:
@@ -179,10 +233,14 @@ def detect(parts: list[Part], settings: SeamSettings, file: str) -> Assembly:
             "that touch", file=file, hint="export the parts as separate bodies (not merged into one)")
     solids = [_manifold(part, file) for part in parts]
     ids = {solid.original_id(): k for k, solid in enumerate(solids)}
-    union = manifold3d.Manifold.batch_boolean(solids, manifold3d.OpType.Add)
-    if union.status() != manifold3d.Error.NoError:
-        raise InputError(f"manifold3d cannot unite the parts ({union.status().name})", file=file,
-                         hint="check that every part is a clean closed solid")
+    try:
+        union = manifold3d.Manifold.batch_boolean(solids, manifold3d.OpType.Add)
+        status = union.status().name
+    except _manifold_errors(manifold3d) as error:
+        status = str(error)
+    if status != manifold3d.Error.NoError.name:
+        raise InputError(f"manifold3d cannot unite the parts ({status})", file=file,
+                         hint="check that every part is a clean closed solid that does not cut through itself")
     mesh = union.to_mesh64()
     verts = np.asarray(mesh.vert_properties, dtype=float)[:, :3]
     tris = np.asarray(mesh.tri_verts, dtype=np.int64).reshape(-1, 3)

@@ -712,7 +712,11 @@ def test_blocks_do_not_change_the_answer(monkeypatch):
     whole = world.capsule_clearance(a, b, r)
     monkeypatch.setattr(world_module, "_BLOCK", 7)
     pieces = world.capsule_clearance(a, b, r)
-    np.testing.assert_array_equal(whole.distance, pieces.distance)
+    # not bit for bit: numpy may sum a block's dot products in another order than the whole array's
+    # (SIMD lanes and remainders depend on the array length), which moves a distance (under 1 m here)
+    # by a few units in its last place, below 1e-15 m (2.8e-17 m seen with numpy 2.4); the bound,
+    # 1e-12 m, is a thousand times that and a billionth of a millimetre
+    np.testing.assert_allclose(whole.distance, pieces.distance, rtol=0, atol=1e-12)
     np.testing.assert_array_equal(whole.obstacle, pieces.obstacle)
     assert whole.stats.queries == pieces.stats.queries == 100
     assert whole.stats.culled + whole.stats.exact == 100

@@ -274,27 +274,88 @@ def test_seam_limits_drop_short_and_out_of_range_seams():
         cad2robot.load(SAMPLES / "tjoint_plates.stl", detect_seams=True, label=LABEL, cell=cell)
 
 
-def test_an_open_part_is_refused_naming_it(tmp_path):
+def write_obj(file, named_meshes) -> None:
+    """An OBJ file of (name, vertices, faces) objects, each its own `o` block."""
+    lines, count = [], 0
+    for name, vertices, faces in named_meshes:
+        lines.append(f"o {name}")
+        lines += [f"v {x} {y} {z}" for x, y, z in vertices]
+        lines += [f"f {a + 1 + count} {b + 1 + count} {c + 1 + count}" for a, b, c in faces]
+        count += len(vertices)
+    file.write_text("\n".join(lines) + "\n")
+
+
+def edge_uses(faces) -> np.ndarray:
+    """How many faces use each undirected edge: the oracle's count, plain numpy."""
+    faces = np.asarray(faces)
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    _, uses = np.unique(edges, axis=0, return_counts=True)
+    return uses
+
+
+def refusal(file, capsys) -> str:
+    """The one line `inspect --detect-seams` prints for `file`, after checking it exits 2 without a traceback."""
+    capsys.readouterr()
+    assert main(["inspect", str(file), "--detect-seams", "--label", LABEL]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and len(err.strip().splitlines()) == 1
+    return err
+
+
+def test_an_open_part_is_refused_naming_it(tmp_path, capsys):
     base = box_mesh(*samples.BASE)
     web = box_mesh(*samples.WEB)
-    open_web = trimesh.Trimesh(web.vertices, web.faces[2:], process=False)  # its bottom is missing
-    scene = trimesh.Scene()
-    scene.add_geometry(base, geom_name="BASE")
-    scene.add_geometry(open_web, geom_name="WEB")
+    open_faces = web.faces[2:]  # its bottom (the first two triangles) is missing
+    expected_open = int(np.count_nonzero(edge_uses(open_faces) == 1))
+    assert expected_open == 4  # the rim of the missing square; its diagonal went with both halves
     file = tmp_path / "open.obj"
-    lines = []
-    count = 0
-    for name, mesh in (("BASE", base), ("WEB", open_web)):
-        lines.append(f"o {name}")
-        lines += [f"v {x} {y} {z}" for x, y, z in mesh.vertices]
-        lines += [f"f {a + 1 + count} {b + 1 + count} {c + 1 + count}" for a, b, c in mesh.faces]
-        count += len(mesh.vertices)
-    file.write_text("\n".join(lines) + "\n")
+    write_obj(file, [("BASE", base.vertices, base.faces), ("WEB", web.vertices, open_faces)])
     with pytest.raises(InputError) as caught:
         detected(file)
     message = str(caught.value)
-    assert "part 'WEB' is not a closed solid" in message and "open" in message
-    assert main(["inspect", str(file), "--detect-seams", "--label", LABEL]) == 2
+    assert "part 'WEB' is not a closed solid" in message
+    assert f"{expected_open} open edge(s)" in message
+    assert "close the mesh" in message and "--workpiece" in message
+    assert "part 'WEB'" in refusal(file, capsys)
+
+
+def test_a_part_with_a_fin_on_an_edge_is_refused_as_non_manifold(tmp_path, capsys):
+    base = box_mesh(*samples.BASE)
+    web = box_mesh(*samples.WEB)
+    # one more triangle on an edge of the web's top: that edge now bounds three faces
+    a, b = web.faces[-1][:2]
+    tip = web.vertices[a] + np.array([0.0, 0.0, 50.0])
+    vertices = np.vstack([web.vertices, tip])
+    faces = np.vstack([web.faces, [[a, b, len(web.vertices)]]])
+    uses = edge_uses(faces)
+    file = tmp_path / "fin.obj"
+    write_obj(file, [("BASE", base.vertices, base.faces), ("WEB", vertices, faces)])
+    message = refusal(file, capsys)
+    assert "part 'WEB' is not a closed solid" in message
+    assert f"{int(np.count_nonzero(uses > 2))} non-manifold edge(s)" in message
+    assert f"{int(np.count_nonzero(uses == 1))} open edge(s)" in message  # the fin's two free sides
+
+
+def test_a_part_with_one_face_turned_over_is_refused(tmp_path, capsys):
+    base = box_mesh(*samples.BASE)
+    web = box_mesh(*samples.WEB)
+    faces = np.array(web.faces)
+    faces[5] = faces[5][::-1]
+    assert (edge_uses(faces) == 2).all()  # still closed: only its turn is wrong
+    file = tmp_path / "turned.obj"
+    write_obj(file, [("BASE", base.vertices, base.faces), ("WEB", web.vertices, faces)])
+    message = refusal(file, capsys)
+    # the three edges of the turned triangle each join two faces that run them the same way
+    assert "part 'WEB' is not a closed solid (3 edge(s) between faces turned opposite ways)" in message
+
+
+def test_a_closed_part_with_a_degenerate_face_still_gives_its_seams(tmp_path):
+    base = box_mesh(*samples.BASE)
+    web = box_mesh(*samples.WEB)
+    faces = np.vstack([web.faces, [[0, 0, 1]]])  # no area, no edge: manifold3d drops it too
+    file = tmp_path / "degenerate.obj"
+    write_obj(file, [("BASE", base.vertices, base.faces), ("WEB", web.vertices, faces)])
+    assert matches(seam_lines(detected(file)), tjoint_lines(), 1e-9)
 
 
 def test_detect_seams_needs_a_weld_label():
