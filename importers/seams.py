@@ -124,7 +124,7 @@ class EdgeDefects:
 
     open: int  # edges of one face only: a hole in the surface
     non_manifold: int  # edges of three faces or more: fins, or bodies that touch along an edge
-    misturned: int  # edges of two faces that run the same way along it: a face turned inside out
+    misturned: int  # edges of two faces that run it the same way: one of them is turned over
 
     def __bool__(self) -> bool:
         return bool(self.open or self.non_manifold or self.misturned)
@@ -152,8 +152,8 @@ def edge_defects(faces: np.ndarray) -> EdgeDefects:
     faces = faces[(faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 2] != faces[:, 0])]
     start = faces.reshape(-1)
     end = faces[:, [1, 2, 0]].reshape(-1)
-    undirected = np.sort(np.stack([start, end], axis=1), axis=1)
-    edges, edge_of, uses = np.unique(undirected, axis=0, return_inverse=True, return_counts=True)
+    key = np.minimum(start, end) * (int(faces.max(initial=0)) + 1) + np.maximum(start, end)
+    edges, edge_of, uses = np.unique(key, return_inverse=True, return_counts=True)
     edge_of = edge_of.reshape(-1)
     # of an edge's two faces, one runs it from its lower vertex up, the other down: +1 and -1
     upward = np.where(start < end, 1, -1)
@@ -164,7 +164,7 @@ def edge_defects(faces: np.ndarray) -> EdgeDefects:
                        misturned=int(np.count_nonzero(two & (turn != 0))))
 
 
-def _refuse_open(part: Part, what: str, file: str):
+def _not_closed(part: Part, what: str, file: str) -> InputError:
     return InputError(
         f"part {part.name!r} is not a closed solid ({what}), so no seam can be found on it",
         file=file,
@@ -178,7 +178,7 @@ def _manifold(part: Part, file: str):
 
     defects = edge_defects(part.faces)
     if defects:
-        raise _refuse_open(part, defects.describe(), file)
+        raise _not_closed(part, defects.describe(), file)
     grown = _grown(np.asarray(part.vertices, dtype=np.float64), np.asarray(part.faces), _TOUCH_MM)
     mesh = manifold3d.Mesh64(
         vert_properties=np.ascontiguousarray(grown, dtype=np.float64),
@@ -187,10 +187,10 @@ def _manifold(part: Part, file: str):
     try:
         solid = manifold3d.Manifold(mesh)
     except _manifold_errors(manifold3d) as error:
-        raise _refuse_open(part, f"manifold3d says {error}", file) from None
+        raise _not_closed(part, f"manifold3d says {error}", file) from None
     status = solid.status()
     if status != manifold3d.Error.NoError or solid.is_empty():
-        raise _refuse_open(part, f"manifold3d says {status.name}", file)
+        raise _not_closed(part, f"manifold3d says {status.name}", file)
     if solid.volume() <= 0:
         raise InputError(f"part {part.name!r} is turned inside out (its volume is not positive)", file=file,
                          hint="export the part with its faces pointing outwards")
