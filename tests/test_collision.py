@@ -9,9 +9,9 @@ form against the golden-section search too; nothing of compiler.collision is use
 
 from __future__ import annotations
 
+import coal  # our own dependency: pin 3.4 and 3.7 have no pinocchio.coal
 import numpy as np
 import pytest
-from pinocchio import coal
 
 from compiler.collision import (
     BoxObstacle,
