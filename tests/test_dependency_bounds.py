@@ -1,4 +1,4 @@
-"""pyproject.toml's lower bounds and constraints/oldest.txt say the same versions.
+"""pyproject.toml's lower bounds and tests/oldest-versions.txt say the same versions.
 
 The oldest-versions run (README, "Tests, golden files, benchmarks") proves the lower bounds only if
 the constraints file pins each one exactly; an upper bound keeps a new major from changing results.
@@ -29,7 +29,7 @@ def requirements() -> list[str]:
 
 def pinned() -> dict[str, str]:
     out = {}
-    for line in (REPO / "constraints" / "oldest.txt").read_text().splitlines():
+    for line in (REPO / "tests" / "oldest-versions.txt").read_text().splitlines():
         line = line.split("#", 1)[0].strip()
         if line:
             name, version = line.split("==")
@@ -48,6 +48,6 @@ def test_the_oldest_constraints_pin_every_lower_bound():
     pins = pinned()
     for requirement in requirements():
         name, lowest, _ = REQUIREMENT.match(requirement).groups()
-        assert name.lower() in pins, f"constraints/oldest.txt does not pin {name}"
+        assert name.lower() in pins, f"tests/oldest-versions.txt does not pin {name}"
         assert release(pins[name.lower()]) == release(lowest), (
-            f"{name}: pyproject.toml allows >={lowest}, constraints/oldest.txt pins {pins[name.lower()]}")
+            f"{name}: pyproject.toml allows >={lowest}, tests/oldest-versions.txt pins {pins[name.lower()]}")
