@@ -9,6 +9,7 @@ from __future__ import annotations
 import ast
 import builtins
 import contextlib
+import importlib
 import io
 import re
 import shutil
@@ -83,7 +84,12 @@ def test_the_api_block_runs_and_prints_what_its_comments_say(tmp_path, monkeypat
 
 def test_every_name_the_api_section_uses_exists():
     section = api_section()
-    dotted = set(re.findall(r"\bcad2robot\.([A-Za-z_]\w*)", section))
+    # `cad2robot.api.reader_options_of`: a submodule's name, resolved through the module
+    paths = set(re.findall(r"\bcad2robot((?:\.[A-Za-z_]\w*)+)", section))
+    for path in sorted(p for p in paths if p.count(".") > 1):
+        module, _, attribute = f"cad2robot{path}".rpartition(".")
+        assert hasattr(importlib.import_module(module), attribute), f"README names cad2robot{path}, which does not exist"
+    dotted = {p[1:] for p in paths if p.count(".") == 1}
     called = set(re.findall(r"`([A-Za-z_]\w*)\(", section)) - set(dir(builtins))
     errors = set(re.findall(r"`([A-Z]\w*Error)`", section))
     assert {"load", "load_cell", "plan", "emit", "compile", "compile_files", "Cad2RobotError"} <= dotted | called | errors
