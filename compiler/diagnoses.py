@@ -139,7 +139,28 @@ def unit_hint(program, paths, failures, cell) -> str | None:
     return None
 
 
-def _unit_advice(program, probable, factor, unitless) -> str:
+def unit_hint_far(program, points_wobj: np.ndarray, cell, bound_m: float) -> str | None:
+    """`unit_hint` for a drawing refused before it is sampled (a point beyond any reach): the unit
+    whose scale (about the work object's origin) brings every drawn point within `bound_m` of the
+    robot's base, by the same rules for unitless and stated units; None when no unit does."""
+    if not len(points_wobj):
+        return None
+    unitless = program.units == "unitless"
+    read_mm = float(getattr(program, "mm_per_unit", 1.0))
+    size_m = float(np.linalg.norm(points_wobj.max(axis=0) - points_wobj.min(axis=0)))
+    for factor in UNIT_FACTORS:
+        probable = _UNITS.get(round(read_mm * factor, 6))
+        if probable is None or factor >= 1.0:  # a drawing too far away is not made nearer by growing it
+            continue
+        if not unitless and not size_m > 2.0 * cell.robot.reach_m:
+            continue
+        base = points_wobj * factor @ cell.wobj[:3, :3].T + cell.wobj[:3, 3]
+        if np.linalg.norm(base, axis=1).max() <= bound_m:
+            return _unit_advice(program, probable, factor, unitless, what="every point is within the arm's reach")
+    return None
+
+
+def _unit_advice(program, probable, factor, unitless, what: str = "every weld is in reach") -> str:
     name, plural, insunits = probable
     scale = f"{factor:g} times" if factor > 1.0 else f"1/{1.0 / factor:g} of"
     dxf = program.source_file.lower().endswith(".dxf")
@@ -149,4 +170,4 @@ def _unit_advice(program, probable, factor, unitless) -> str:
         read = f"the drawing says it is in {program.units}" + (" ($INSUNITS)" if dxf else "")
     state = (f"give --units {name} and set $INSUNITS to {insunits} ({plural}) in the drawing" if dxf
              else f"give --units {name}" if unitless else f"export the file again in {plural}")
-    return f"{read}, but at {scale} that size every weld is in reach: it is probably in {plural} ({state})"
+    return f"{read}, but at {scale} that size {what}: it is probably in {plural} ({state})"

@@ -17,7 +17,7 @@ import numpy as np
 from compiler import constraints, deadline
 from compiler.bodies import build_scene, clearances
 from compiler.constraints import ConstraintSet, Role
-from compiler.diagnoses import name_gaps, restart_can_help, unit_hint
+from compiler.diagnoses import name_gaps, restart_can_help, unit_hint, unit_hint_far
 from compiler.errors import PlanningError
 from compiler.motions import build_motions
 from compiler.path import build_path
@@ -195,7 +195,9 @@ def _refuse_out_of_any_reach(program: WeldProgram, cell: Cell, checks: Constrain
     if failures:
         count = len(failures)
         more = f" and {count - 1} more (`cad2robot check` lists them all)" if count > 1 else ""
-        raise PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}",
+        drawn = [np.asarray(seg.points_m, dtype=float).reshape(-1, 3) for path in program.paths for seg in path.segments]
+        units = unit_hint_far(program, np.concatenate(drawn), cell, bound)
+        raise PlanningError(f"{count} check(s) failed on {cell.robot.name}: {failures[0].message}{more}", hint=units,
                             failures=failures, report=PlanReport(robot=cell.robot.name, cell=cell.name,
                                                                  failures=tuple(failures), planned=False))
 

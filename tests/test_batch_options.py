@@ -177,5 +177,5 @@ def test_a_job_carries_the_very_record_compile_reads_with(tmp_path):
     assert record.seams == dataclasses.replace(cell.seams, label=LABEL)
     assert (record.limits.max_file_mb, record.limits.max_entities, record.limits.max_block_depth,
             record.limits.max_inserts, record.limits.max_coordinate_mm) == (7.0, 8, 9, 10, 11.0)
-    job = _read_job(0, str(drawing), b"", record, None)
+    job = _read_job(0, str(drawing), b"", record, None, None)
     assert job.reading == record and job.workpieces == ((str(fixture), fixture.read_bytes()),)

@@ -25,7 +25,7 @@ import cad2robot
 import post_fixtures as fx
 from checkers import jbi_check, readback
 from compiler import pinmodel
-from compiler.bodies import build_scene, clearances
+from compiler.bodies import LINKS, build_scene, clearances
 from compiler.robot_geometry import robot_solids
 from postprocessors import registry
 from support import REPO, SAMPLES
@@ -77,7 +77,7 @@ def test_the_scene_measures_the_torch_against_the_forearm_as_numpy_does(tmp_path
         f = frames[:, s.link]
         s0, s1 = f[:, :3, :3] @ s.p0 + f[:, :3, 3], f[:, :3, :3] @ s.p1 + f[:, :3, 3]
         oracle = np.minimum(oracle, segments_distance(b0, b1, s0, s1) - bracket.radius_m - s.radius)
-    links = clearances(scene, q, np.zeros(len(q), dtype=bool)).links
+    links = clearances(scene, q, np.zeros(len(q), dtype=bool)).of(LINKS)
     threshold = cell.settings.threshold("link_clearance")
     close = oracle < threshold
     assert close.sum() >= 30, close.sum()  # the bracket does reach the arm in many poses

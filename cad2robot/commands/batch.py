@@ -247,7 +247,8 @@ def _result_of(future, job: Job) -> JobResult:
 
 # ------------------------------------------------------------------------------------- the command
 
-def _read_job(index: int, given: str, cell: bytes, reading: ReaderOptions, emitting: EmitOptions) -> Job | JobResult:
+def _read_job(index: int, given: str, cell: bytes, reading: ReaderOptions, emitting: EmitOptions,
+              max_plan_s: float | None) -> Job | JobResult:
     from cad2robot.cache import OUTPUT_ENVIRONMENT
     from importers.errors import InputError
 
@@ -258,7 +259,7 @@ def _read_job(index: int, given: str, cell: bytes, reading: ReaderOptions, emitt
                          error=str(InputError("no such file", file=given, hint="check the path")))
     workpieces = tuple((w, Path(w).read_bytes()) for w in reading.workpiece)
     return Job(index, given, drawing, workpieces, cell, reading, emitting,
-               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT), args.max_plan_s)
+               tuple((name, os.environ.get(name)) for name in OUTPUT_ENVIRONMENT), max_plan_s)
 
 
 def _check_names(inputs: list[str]) -> None:
@@ -301,7 +302,7 @@ def run(args) -> int:
     keys: dict[int, str] = {}
     todo: list[Job] = []
     for index, given in enumerate(args.inputs):
-        job = _read_job(index, given, packed, reading, emitting)
+        job = _read_job(index, given, packed, reading, emitting, args.max_plan_s)
         if isinstance(job, JobResult):
             results[index] = job
             continue
