@@ -11,7 +11,7 @@ compile_s and peak_rss_mb ({"10", "100", "1000", "10000"}: the generated part, D
 null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time),
 batch_two_process_ceiling (`batch --jobs 1` time / the time of its two halves run as two independent
 `--jobs 1` batches at once: what two cores of this machine give without any pool), near_seam_s
-(compiler.bodies.near_seam on 10^6 path samples, CPU s; bench_near_seam.py), machine.
+(compiler.collision.bodies.near_seam on 10^6 path samples, CPU s; bench_near_seam.py), machine.
 """
 
 from __future__ import annotations
@@ -92,7 +92,7 @@ def bench_dxf(config: Config, tmp: Path) -> dict:
 
 def bench_ik(config: Config) -> dict:
     import bench_ik
-    from compiler.robots import get_robot
+    from compiler.robot.description import get_robot
 
     robot = get_robot("irb1400")
     _, poses = bench_ik.random_poses(robot, config.ik_poses)

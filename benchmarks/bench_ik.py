@@ -14,8 +14,8 @@ import time
 
 import numpy as np
 
-from compiler import pinmodel
-from compiler.robots import get_robot
+from compiler.robot import pinmodel
+from compiler.robot.description import get_robot
 
 
 def timed(fn, runs: int):

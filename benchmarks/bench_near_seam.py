@@ -1,4 +1,4 @@
-"""Benchmark: `compiler.bodies.near_seam` (which samples the torch's tip may touch the work at) on a long path.
+"""Benchmark: `compiler.collision.bodies.near_seam` (which samples the torch's tip may touch the work at) on a long path.
 
 Run: python benchmarks/bench_near_seam.py [-n 1000000] [--runs 3]
 A path of n samples 1 mm apart in rows 10 m long and 50 mm apart, alternating 1,000-sample welds
@@ -19,7 +19,7 @@ import numpy as np
 # the checkout this file is in, not whichever one the environment has installed
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from compiler.bodies import near_seam  # noqa: E402
+from compiler.collision.bodies import near_seam  # noqa: E402
 
 REACH_M = 0.015
 

@@ -13,7 +13,7 @@ import time
 
 import numpy as np
 
-from compiler.cell import load_cell
+from compiler.cell.loader import load_cell
 from compiler.planner import plan
 from compiler.timer import STAGES
 from cad2robot.core.curves import Line

@@ -21,7 +21,7 @@ import json, sys, time
 sys.path.insert(0, sys.argv[1])
 sys.path.insert(0, sys.argv[1] + "/benchmarks")
 from bench_plan import generated_part
-from compiler.cell import load_cell
+from compiler.cell.loader import load_cell
 from compiler.planner import plan
 program = generated_part(int(sys.argv[2]))
 cell = load_cell(robot_name="irb1400")

@@ -73,7 +73,7 @@ def load_cell(robot: str | None = None, path=None, **overrides):
     the file says before it is checked. `[targets.<name>]` keys are checked against the installed
     targets. Raises `CellError`.
     """
-    from compiler.cell import load_cell as read_cell
+    from compiler.cell.loader import load_cell as read_cell
     from compiler.errors import CellError
     from postprocessors import registry
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from compiler import constraints
 from compiler.constraints import Role, Stage
-from compiler.search import flange_poses, tcp_poses, turn_grid
+from compiler.search.configurations import flange_poses, tcp_poses, turn_grid
 
 # the unit mix-ups a drawing's size shows: inch read as mm (25.4), cm as mm (10), m as mm (1000), and back
 UNIT_FACTORS = (25.4, 10.0, 1000.0, 1.0 / 25.4, 0.1, 0.001)

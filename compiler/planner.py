@@ -1,7 +1,7 @@
 """The planner: weld program IR -> path models -> configurations -> motions -> timed trajectory.
 
-`plan(program, cell)` coordinates the stages (compiler.path, compiler.search, compiler.restarts,
-compiler.transits, compiler.motions, compiler.trajectory, compiler.report) over the constraint table
+`plan(program, cell)` coordinates the stages (compiler.path.pieces, compiler.search.configurations, compiler.search.restarts,
+compiler.motion.transits, compiler.motion.motions, compiler.motion.trajectory, compiler.report) over the constraint table
 bound to the cell's thresholds; it returns a `PlannedProgram` or raises `PlanningError` listing every
 failure, with the `FailedPlan` of what was planned up to where it stopped (docs/planner.md "A failed
 plan"), made by the same steps, for report.json, traj.csv and the preview; nothing can be emitted from it.
@@ -15,20 +15,20 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from compiler import constraints, deadline
-from compiler.bodies import build_scene, clearances
+from compiler.collision.bodies import build_scene, clearances
 from compiler.constraints import ConstraintSet, Role
 from compiler.diagnoses import name_gaps, restart_can_help, unit_hint, unit_hint_far
 from compiler.errors import PlanningError
-from compiler.motions import build_motions
-from compiler.path import build_path
+from compiler.motion.motions import build_motions
+from compiler.path.pieces import build_path
 from compiler.program import Cell, FailedPlan, PlannedProgram
 from compiler.records import Failure, Location, PlanReport, RestartReport
 from compiler.report import build_report
-from compiler.restarts import MAX_PARTS, can_split, split_where_needed
-from compiler.search import choose_configurations
+from compiler.search.restarts import MAX_PARTS, can_split, split_where_needed
+from compiler.search.configurations import choose_configurations
 from compiler.timer import StageTimer
-from compiler.trajectory import check_trajectory, sample_trajectory
-from compiler.transits import joint_line, joint_move_ends, plan_transits
+from compiler.motion.trajectory import check_trajectory, sample_trajectory
+from compiler.motion.transits import joint_line, joint_move_ends, plan_transits
 from importers.errors import InputError
 from importers.ir import WeldProgram
 
@@ -103,9 +103,9 @@ class Built:
     """The motions of a plan and their timing: the blocks between stops and the sampled trajectory."""
 
     motions: tuple  # compiler.program.Motion, in program order
-    blocks: tuple  # compiler.motions.Block
+    blocks: tuple  # compiler.motion.motions.Block
     trajectory: object  # compiler.program.Trajectory
-    timeline: object  # compiler.trajectory.Timeline
+    timeline: object  # compiler.motion.trajectory.Timeline
 
 
 @dataclass(frozen=True, eq=False)
@@ -115,12 +115,12 @@ class SoFar:
     cell: Cell
     program: WeldProgram
     checks: ConstraintSet
-    scene: object  # compiler.bodies.CollisionScene or None
-    paths: tuple  # compiler.path.PathModel
+    scene: object  # compiler.collision.bodies.CollisionScene or None
+    paths: tuple  # compiler.path.pieces.PathModel
     solutions: tuple  # per path its Solution; on a failed search the configuration tried first, or None
     timer: StageTimer
     restarts: tuple[RestartReport, ...] = ()
-    transits: tuple | None = None  # compiler.transits.Transit per joint move, once routed (None where none was found)
+    transits: tuple | None = None  # compiler.motion.transits.Transit per joint move, once routed (None where none was found)
     built: Built | None = None  # once the motions are timed
 
 

@@ -12,9 +12,9 @@ from typing import Mapping
 
 import numpy as np
 
-from compiler.robots import Robot
+from compiler.robot.description import Robot
 from compiler.records import Failure, PlanReport
-from compiler.settings import PlanSettings, cell_key
+from compiler.cell.settings import PlanSettings, cell_key
 from compiler.timer import PlanTimings
 from importers.ir import Source, WeldLabel, WeldProgram
 from importers.seams import SeamSettings
@@ -97,7 +97,7 @@ class KeyOrigin:
 class Cell:
     """The work cell: its robot (with the cell's limits), torch, work object, home and settings.
 
-    Made by `compiler.cell.load_cell` from a cell file (docs/cell.md); every field typed and in SI.
+    Made by `compiler.cell.loader.load_cell` from a cell file (docs/cell.md); every field typed and in SI.
     """
 
     robot: Robot

@@ -10,7 +10,7 @@ import math
 import numpy as np
 
 from compiler import constraints
-from compiler.confdata import configuration_texts
+from compiler.robot.confdata import configuration_texts
 from compiler.errors import PlanningError
 from compiler.program import Role
 from compiler.records import JointMoveReport, PlanReport, SegmentReport

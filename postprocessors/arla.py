@@ -108,7 +108,7 @@ class ArlaEmitter(Emitter):
         return f"[{xyz}],[{quat}]"
 
     def confdata(self, target: Target) -> str:
-        from compiler.confdata import abb_confdata
+        from compiler.robot.confdata import abb_confdata
 
         return ",".join(str(int(v)) for v in abb_confdata(self.robot, np.asarray(target.q, dtype=float)))
 

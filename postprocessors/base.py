@@ -118,7 +118,7 @@ class Emitter:
     name_rules = text.NameRules(32)
     writes_main = False  # `--main`: the language can add a `main` routine that calls the program
     comment_forbidden = ""  # characters a comment of this language must not contain
-    # the keys of the cell's [targets.<name>] table this target reads: key -> compiler.cell.Field
+    # the keys of the cell's [targets.<name>] table this target reads: key -> compiler.cell.loader.Field
     # (the cell loader checks them like every other key; read them with `self.setting(key, default)`)
     settings_schema: dict = {}
     # the widest fly-by zone any target writes: RAPID's largest predefined zonedata, z200 (RAPID

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from compiler.settings import Field
+from compiler.cell.settings import Field
 from compiler.program import Motion, MotionKind, Target
 from cad2robot.core.spatial import euler_zyx
 from cad2robot.core.units import m_to_mm, rad_to_deg
@@ -25,7 +25,7 @@ from .lowering import ArcChange, ArcOn, Move, MotionStep, Step
 # Sources of the format facts below (none of them is Yaskawa's own NX100 manual, which was not
 # available here; where two public sources agree the fact is taken, else it is marked assumed):
 #   [NX100-OM] Yaskawa NX100 Operator's Manual 149235-1CD (RE-CSO-A031), easymanua.ls copy, section 3.9
-#       "Manipulator Types" (RCONF, see compiler/confdata.py).
+#       "Manipulator Types" (RCONF, see compiler/robot/confdata.py).
 #   [RDK] RoboDK Motoman (INFORM) post processor, Apache-2.0, 2017, with a controller-written JBI in its
 #       comments (`///DATE 2012/04/25 14:11`, `///RCONF 0,0,0,0,1,0,0,0`, `///ATTR SC,RW`).
 #   [CAM] public JBI writers with Cartesian C positions (SprutCAM's Yaskawa post and several DXF/G-code
@@ -294,7 +294,7 @@ class InformEmitter(Emitter):
         return int(self.setting("tool_number", self.settings_schema["tool_number"].default))
 
     def rconf(self, target: Target) -> tuple[int, ...]:
-        from compiler.confdata import yaskawa_rconf
+        from compiler.robot.confdata import yaskawa_rconf
 
         return tuple(int(v) for v in yaskawa_rconf(self.robot, np.asarray(target.q, dtype=float)))
 

@@ -12,7 +12,7 @@ from enum import Enum
 import numpy as np
 
 from compiler.program import Motion, MotionKind, Target
-from compiler.settings import Field
+from compiler.cell.settings import Field
 from cad2robot.core.units import m_to_mm
 
 from . import text
@@ -284,7 +284,7 @@ class RapidEmitter(Emitter):
 
     def confdatas(self, targets) -> list[tuple[int, int, int, int]]:
         """`confdata` of many targets, from one call for all."""
-        from compiler.confdata import abb_confdata
+        from compiler.robot.confdata import abb_confdata
 
         q = np.array([np.asarray(t.q, dtype=float) for t in targets]).reshape(-1, 6)
         return [tuple(int(v) for v in row) for row in abb_confdata(self.robot, q)] if len(q) else []

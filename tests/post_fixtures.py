@@ -12,7 +12,7 @@ import numpy as np
 from compiler.records import PlanReport
 from compiler.program import (ArcControl, Cell, Motion, MotionKind, PlannedProgram, Role, Target, ToolData,
                               Trajectory)
-from compiler.robots import get_robot
+from compiler.robot.description import get_robot
 from importers.ir import Source, WeldLabel
 from cad2robot.core.units import deg_to_rad
 

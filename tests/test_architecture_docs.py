@@ -32,7 +32,7 @@ import numpy as np
 
 from cad2robot.core.units import DEG
 from compiler.constraints import PATH, Constraint, Sense
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class TorchTilt(Constraint):

@@ -17,8 +17,10 @@ import numpy as np
 import pytest
 
 import cad2robot
-from compiler import deadline, pinmodel, transits
-from compiler.bodies import build_scene, near_seam
+from compiler import deadline
+from compiler.robot import pinmodel
+from compiler.motion import transits
+from compiler.collision.bodies import build_scene, near_seam
 from compiler.errors import PlanningError
 from compiler.planner import reach_bound_m
 from support import REPO, SAMPLES
@@ -88,8 +90,8 @@ import numpy as np
 sys.path.insert(0, sys.argv[1] + "/tests")
 import test_sampling_planner as t
 import cad2robot
-from compiler import transits
-from compiler.bodies import build_scene
+from compiler.motion import transits
+from compiler.collision.bodies import build_scene
 cell, lo, hi = t.wall_cell(Path(sys.argv[2]))
 scene = build_scene(cell, cad2robot.load(t.SAMPLES / "book_linear_weld.dxf"))
 goal = np.array([0.0, *t.Q_A[1:]])  # the torch in the wall
@@ -157,7 +159,7 @@ from pathlib import Path
 import numpy as np
 sys.path.insert(0, sys.argv[1] + "/tests")
 import cad2robot
-from compiler import transits
+from compiler.motion import transits
 routed = []
 plain = transits._sampling_planner
 def counted(*args):
@@ -175,7 +177,7 @@ alone = program(book)
 print(alone, sum(routed))
 import test_sampling_planner as t
 other_cell, _, _ = t.wall_cell(Path(sys.argv[3]))
-from compiler.bodies import build_scene
+from compiler.collision.bodies import build_scene
 scene = build_scene(other_cell, cad2robot.load(book))
 assert not isinstance(plain(other_cell, scene, t.Q_A, t.Q_B), transits.NoRoute)  # OMPL draws for another move
 from compiler.errors import PlanningError

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from cad2robot.options import add_cell_arguments, cell_from_args
-from compiler.cell import euler_zyx_to_matrix, load_cell, quat_to_matrix
+from compiler.cell.loader import euler_zyx_to_matrix, load_cell, quat_to_matrix
 from compiler.errors import CellError
 
 DEFAULT = Path(__file__).resolve().parents[1] / "compiler/data/cells/irb1400.toml"

@@ -15,7 +15,7 @@ import pytest
 
 import cad2robot
 from cad2robot.core.curves import Line, Polyline
-from compiler.cell import KEYS, SCHEMA
+from compiler.cell.loader import KEYS, SCHEMA
 from compiler.errors import PlanningError
 from postprocessors.errors import EmitError
 from importers.ir import Path, Segment, SegmentKind, Source, WeldLabel, WeldProgram, Workpiece
@@ -105,7 +105,7 @@ def test_every_field_of_the_cell_records_is_filled_from_a_declared_key():
     import dataclasses
 
     from compiler.program import ArcControl, CollisionSettings
-    from compiler.settings import PlanSettings, declared_keys
+    from compiler.cell.settings import PlanSettings, declared_keys
 
     for record, besides in ((PlanSettings, {"thresholds"}), (ArcControl, set()), (CollisionSettings, set())):
         keys = declared_keys(record)
@@ -116,7 +116,7 @@ def test_every_field_of_the_cell_records_is_filled_from_a_declared_key():
 
 
 def test_the_seam_settings_defaults_are_the_declared_ones():
-    from compiler.cell import SEAM_KEYS
+    from compiler.cell.loader import SEAM_KEYS
     from importers.seams import SeamSettings
 
     made = SeamSettings()
@@ -322,7 +322,7 @@ def test_the_key_takes_effect(key, tmp_path):
     elif section:
         sections.setdefault(section, {})[name] = value
     if not section:  # the top-level `name`: the cell's name, carried into the report
-        from compiler.cell import load_cell
+        from compiler.cell.loader import load_cell
 
         named = load_cell(robot_name=robot, overrides={name: value})
         assert named.name == value != cad2robot.load_cell(robot).name
@@ -366,7 +366,7 @@ def test_the_key_takes_effect(key, tmp_path):
 
 
 def test_the_table_keys_are_documented_in_their_sections():
-    from compiler.cell import TABLES
+    from compiler.cell.loader import TABLES
 
     text = DOC.read_text(encoding="utf-8")
     for table, keys in TABLES.items():

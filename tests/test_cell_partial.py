@@ -13,7 +13,7 @@ import pytest
 import cad2robot
 from cad2robot import cli
 from cad2robot.options import add_cell_arguments, cell_from_args
-from compiler.cell import MOVED, default_cell_path
+from compiler.cell.loader import MOVED, default_cell_path
 from compiler.errors import CellError
 from support import REPO
 

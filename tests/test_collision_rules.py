@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 import cad2robot
-from compiler.bodies import torch_bodies
+from compiler.collision.bodies import torch_bodies
 from compiler.errors import PlanningError
 from support.dxfwriter import DxfWriter
 

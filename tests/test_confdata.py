@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiler.confdata import abb_confdata, quadrant, yaskawa_rconf
-from compiler.robots import get_robot
+from compiler.robot.confdata import abb_confdata, quadrant, yaskawa_rconf
+from compiler.robot.description import get_robot
 
 D = np.pi / 180
 
@@ -148,7 +148,7 @@ def test_rconf_vectorised_matches_single():
 
 
 def test_configuration_texts_abb_by_hand():
-    from compiler.confdata import configuration_texts
+    from compiler.robot.confdata import configuration_texts
 
     robot = get_robot("irb1400")
     q = np.stack([deg(0, 0, 0, 0, 30, 0), deg(100, 10, 5, 120, -30, -250), deg(0, -70, -65, 0, -20, 0)])
@@ -166,7 +166,7 @@ def test_configuration_texts_abb_by_hand():
 
 
 def test_configuration_texts_yaskawa_by_hand():
-    from compiler.confdata import configuration_texts
+    from compiler.robot.confdata import configuration_texts
 
     robot = get_robot("hp6")
     q = np.stack([deg(0, 0, 0, 0, 30, 0), deg(0, -60, 60, 0, 30, 0), deg(170, 0, 0, 120, -30, 200)])
@@ -184,7 +184,7 @@ def test_configuration_texts_yaskawa_by_hand():
 def test_configuration_texts_follow_the_robots_convention_not_its_vendor():
     import dataclasses
 
-    from compiler.confdata import configuration_texts
+    from compiler.robot.confdata import configuration_texts
     from compiler.errors import CellError
 
     robot = get_robot("irb1400")

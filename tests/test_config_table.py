@@ -1,6 +1,6 @@
 """Confdata and RCONF against a table of joint vectors whose numbers were worked out by hand.
 
-The table is the oracle: both compiler/confdata.py and the read-back's independent oracle
+The table is the oracle: both compiler/robot/confdata.py and the read-back's independent oracle
 (tests/support/config_oracle.py) must give every row. Quadrant boundaries (exactly n * 90 deg)
 and negative quadrants are in it, so a `<` / `<=` slip, a swapped field or a sign error fails.
 """
@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiler.confdata import abb_confdata, yaskawa_rconf
-from compiler.robots import get_robot
+from compiler.robot.confdata import abb_confdata, yaskawa_rconf
+from compiler.robot.description import get_robot
 from support import config_oracle
 
 # (robot, joint vector deg, (cf1, cf4, cf6, cfx)); the reasoning for each row is beside it

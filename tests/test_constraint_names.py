@@ -18,10 +18,10 @@ TABLE = REPO / "compiler" / "constraints"
 
 # (module, word): the same word naming another thing, not a check
 HOMONYMS = {
-    ("compiler/robot_geometry.py", "wrist"): "a link solid of robots.toml",
-    ("compiler/robot_geometry.py", "shoulder"): "a link solid of robots.toml",
-    ("compiler/robot_geometry.py", "elbow"): "a link solid of robots.toml",
-    ("compiler/margins.py", "sigma_min"): "the margin's own field in margins()' table (the quantity, not the check)",
+    ("compiler/robot/links.py", "wrist"): "a link solid of robots.toml",
+    ("compiler/robot/links.py", "shoulder"): "a link solid of robots.toml",
+    ("compiler/robot/links.py", "elbow"): "a link solid of robots.toml",
+    ("compiler/robot/margins.py", "sigma_min"): "the margin's own field in margins()' table (the quantity, not the check)",
 }
 
 

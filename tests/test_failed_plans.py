@@ -15,8 +15,8 @@ import numpy as np
 import pytest
 
 from cad2robot.cli import main
-from compiler import pinmodel
-from compiler.cell import load_cell
+from compiler.robot import pinmodel
+from compiler.cell.loader import load_cell
 from support import REPO
 from support.dxfwriter import DxfWriter
 

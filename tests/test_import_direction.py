@@ -269,3 +269,45 @@ def test_declared_dependencies_are_read_from_pyproject(tmp_path):
     pyproject.write_text('[project]\ndependencies = ["NumPy>=1.26", "u_msgpack.python", "pin"]\n'
                          '[project.optional-dependencies]\nbench = ["py-opw-kinematics; python_version>\'3\'"]\n')
     assert declared_distributions(pyproject) == ({"numpy", "u-msgpack-python", "pin"}, {"py-opw-kinematics"})
+
+
+# ---------------------------------------------------------------- the compiler's rooms
+
+# compiler/ holds a room per thing modelled; the planner (compiler/planner.py) coordinates them
+COMPILER_ROOMS = ("compiler.robot", "compiler.cell", "compiler.path", "compiler.search", "compiler.motion",
+                  "compiler.collision", "compiler.constraints")
+
+
+def _compiler_imports():
+    for path, file in tree_modules().items():
+        module = module_name(path)
+        if module.startswith("compiler."):
+            yield path, module, imports_of(file.read_text(encoding="utf-8"), path)
+
+
+def test_no_room_of_the_compiler_imports_the_planner():
+    offenders = [f"{path}:{item.line}: `{item.text}`" for path, module, found in _compiler_imports()
+                 if module != "compiler.planner" for item in found
+                 if item.target == "compiler.planner" or item.target.startswith("compiler.planner.")]
+    assert not offenders, "the planner coordinates the rooms; no room calls back into it: " + "; ".join(offenders)
+
+
+def test_the_robot_room_stands_on_nothing_else_of_the_compiler():
+    # the robot description is the bottom of the middle end: kinematics, links and configuration data
+    # know no cell, path, search or motion (pinocchio's Model knows no task)
+    offenders = [f"{path}:{item.line}: `{item.text}`" for path, module, found in _compiler_imports()
+                 if module.startswith("compiler.robot.") for item in found
+                 if item.target.startswith("compiler.") and not item.target.startswith("compiler.robot")
+                 and item.target != "compiler.errors"]
+    assert not offenders, "; ".join(offenders)
+
+
+def test_every_module_of_the_compiler_is_in_a_room_or_coordinates_them():
+    # the modules beside the rooms: the planner and what it hands on or keeps (program, records, report,
+    # errors, the failure diagnoses, the plan's deadline and its stage timer)
+    coordination = {"compiler", "compiler.planner", "compiler.program", "compiler.records", "compiler.report",
+                    "compiler.errors", "compiler.diagnoses", "compiler.deadline", "compiler.timer"}
+    loose = sorted(module for _, module, _ in _compiler_imports()
+                   if module not in coordination and not module.startswith(tuple(r + "." for r in COMPILER_ROOMS))
+                   and module not in COMPILER_ROOMS)
+    assert not loose, f"put these in a room of compiler/ (docs/architecture.md): {loose}"

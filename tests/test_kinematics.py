@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from compiler.errors import CellError
-from compiler.kinematics import wrap_to_pi
-from compiler.robots import get_robot, list_robots
+from compiler.robot.kinematics import wrap_to_pi
+from compiler.robot.description import get_robot, list_robots
 
 ROBOTS = list_robots()
 N = 10_000
@@ -486,7 +486,7 @@ def unusual_robot(request):
     a sideways offset b of the arm plane, a non-trivial flange turn."""
     import dataclasses
 
-    from compiler.kinematics import OPWGeometry
+    from compiler.robot.kinematics import OPWGeometry
 
     base = get_robot("hp6")
     changes = {}
@@ -550,7 +550,7 @@ def test_each_robot_owns_one_solver_made_with_it():
 def test_skipping_an_impossible_elbow_branch_changes_nothing():
     import dataclasses
 
-    from compiler import kinematics
+    from compiler.robot import kinematics
 
     robot = get_robot("irb1400")
     # the elbow-down branch of the IRB 1400 is never inside J3, so IK skips its wrist: a J3

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from compiler import pinmodel
-from compiler.margins import DEFAULT_LENGTH_SCALE_M, margins
-from compiler.robots import get_robot, list_robots
+from compiler.robot import pinmodel
+from compiler.robot.margins import DEFAULT_LENGTH_SCALE_M, margins
+from compiler.robot.description import get_robot, list_robots
 
 D = np.pi / 180
 
@@ -128,7 +128,7 @@ def test_sigma_floor_skips_only_values_above_it(name):
 
 @pytest.mark.parametrize("name", list_robots())
 def test_capped_score_is_the_capped_full_score_bit_for_bit(name):
-    from compiler.cell import load_cell
+    from compiler.cell.loader import load_cell
     from compiler.constraints import score_function
 
     cell = load_cell(robot_name=name)

@@ -216,7 +216,7 @@ def test_tjoint_seams_in_any_rigid_placement(tmp_path, seed):
 def work_angles(program, cell):
     """For every sample of every weld: the angle of the planned torch axis to each plate, measured in the
     plane across the seam (the work angle), from numpy on the plates' normals (+z base, +-y web)."""
-    from compiler.path import build_path
+    from compiler.path.pieces import build_path
 
     out = []
     for index, path in enumerate(program.paths):

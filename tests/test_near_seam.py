@@ -1,5 +1,5 @@
 """The near-seam exemption: the nozzle's tip and the wire may touch the work at the seam and within
-`nozzle_exempt_mm` of it, nowhere else (docs/cell.md, compiler/bodies.py `near_seam`).
+`nozzle_exempt_mm` of it, nowhere else (docs/cell.md, compiler/collision/bodies.py `near_seam`).
 
 Oracles: hand-placed points at known distances from a weld sample, and drawings whose approach runs
 on the plate from a hand-chosen distance to the seam (the TCP's distance to the seam is the drawing's).
@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 
 import cad2robot
-from compiler.bodies import near_seam
+from compiler.collision.bodies import near_seam
 from compiler.errors import PlanningError
 from support.dxfwriter import DxfWriter
 

@@ -14,7 +14,7 @@ import pytest
 
 import cad2robot
 from cad2robot.core.curves import Arc
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from compiler.errors import PlanningError
 from importers.ir import Path, Segment, SegmentKind, WeldProgram
 from support import SAMPLES
@@ -140,8 +140,9 @@ def test_the_turn_search_does_not_take_axis_1_round_through_180_deg():
     # over the back with axis 1 near -180 deg, and at the weld's 6 mm/s a jump to +175 deg between two
     # knots 15 mm apart looked slow enough. The search must not offer a candidate whose axes 1, 2, 3
     # or 5 (which cannot go round) differ by more than half a turn between neighbouring knots.
-    from compiler import constraints, search
-    from compiler.path import build_path
+    from compiler import constraints
+    from compiler.search.configurations import configurations as search
+    from compiler.path.pieces import build_path
 
     sample = cad2robot.load(SAMPLES / "pipe_on_plate.dxf")
     half = sample.paths[0].segments[0]

@@ -9,7 +9,7 @@ import dataclasses
 import numpy as np
 import pytest
 
-from compiler.cell import load_cell
+from compiler.cell.loader import load_cell
 from compiler.errors import PlanningError
 from compiler.planner import plan
 from compiler.program import MotionKind, Role
@@ -44,7 +44,7 @@ def bent_cell(**overrides):
 
 def _bent(cell):
     """The cell with a 30 deg swan-neck torch: turning it about its own axis moves axis 5."""
-    from compiler.cell import euler_zyx_to_matrix
+    from compiler.cell.loader import euler_zyx_to_matrix
 
     tcp = np.eye(4)
     tcp[:3, :3] = euler_zyx_to_matrix(np.radians([0.0, 30.0, 0.0]))
@@ -350,8 +350,8 @@ def test_weld_joint_speeds_are_the_inverse_jacobian_of_the_tcp_speed():
 def test_turning_torch_on_a_line_is_what_the_controller_interpolates_between_targets():
     from scipy.spatial.transform import Rotation, Slerp
 
-    import compiler.search as planner_module
-    from compiler.search import Candidate
+    import compiler.search.configurations as planner_module
+    from compiler.search.configurations import Candidate
 
     real = planner_module.candidates_of
 
@@ -410,9 +410,9 @@ def test_weld_ramp_the_joints_cannot_follow_is_refused_where_it_happens():
 def test_a_still_block_at_the_end_leaves_no_sample_unwritten():
     # the last path ends exactly at home: the final home move takes no time, and the final
     # sample must hold the end of the move before it (it stayed all zeros)
-    from compiler.motions import Block as _Block
-    from compiler.trajectory import sample_trajectory
-    from compiler.timing import JointMove
+    from compiler.motion.motions import Block as _Block
+    from compiler.motion.trajectory import sample_trajectory
+    from compiler.motion.timing import JointMove
 
     q_a, q_b = np.full(6, 0.2), np.full(6, 0.5)
 

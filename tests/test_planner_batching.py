@@ -7,13 +7,13 @@ import numpy as np
 import pytest
 
 import compiler.planner as planner
-from compiler import confdata
-from compiler.cell import load_cell
+from compiler.robot import confdata
+from compiler.cell.loader import load_cell
 from compiler.constraints import score_function
-from compiler import search
-from compiler.path import build_path
-from compiler.confdata import configuration_texts
-from compiler.search import candidates, knot_search, solve_knots
+from compiler.search.configurations import configurations as search
+from compiler.path.pieces import build_path
+from compiler.robot.confdata import configuration_texts
+from compiler.search.configurations import candidates, knot_search, solve_knots
 from cad2robot.core.curves import Line
 from importers.ir import Path, Segment, SegmentKind, Source, WeldLabel, WeldProgram, Workpiece
 
@@ -74,7 +74,7 @@ def test_solved_search_gives_the_candidates_of_a_fresh_one():
 def test_turn_search_of_many_paths_at_once_is_each_paths_own(strict):
     """candidates_of stacks the paths of one shape (knots x turns x branches) into one DP: every path
     gets the branches, scores and turn profiles it gets searched alone."""
-    from compiler.search import candidates_of
+    from compiler.search.configurations import candidates_of
 
     cell = load_cell(robot_name="irb1400")
     robot, settings = cell.robot, cell.settings
@@ -136,7 +136,7 @@ def test_a_failing_path_inside_a_batch_reports_exactly_as_alone(monkeypatch):
 def test_gradient_along_the_samples_is_numpys():
     """The arc-off speed limits differentiate q(s) with numpy's np.gradient expressions worked out once
     per piece: the same bits on even and uneven sample spacing, for a gradient and a gradient of it."""
-    from compiler.search import _gradient_along
+    from compiler.search.configurations import _gradient_along
 
     rng = np.random.default_rng(1)
     for trial in range(300):
@@ -183,7 +183,7 @@ def test_wrist_unwrapping_picks_the_turns_a_shift_of_every_sample_picks():
     first value; the oracle shifts every sample and scores those arrays: the same joints, bit for bit."""
     import math
 
-    from compiler.search import unwrap_wrist
+    from compiler.search.configurations import unwrap_wrist
 
     def by_shifting_every_sample(q, limits, q_ref, margin):
         q = q.copy()

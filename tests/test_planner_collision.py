@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import cad2robot
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from compiler.errors import PlanningError
 from compiler.program import MotionKind, Role
 from support.dxfwriter import DxfWriter
@@ -226,7 +226,7 @@ def test_the_preview_shows_the_collision_bodies_the_fixtures_and_the_closest_pai
 def test_a_cell_without_torch_bodies_still_checks_a_conservative_torch(tmp_path):
     import re
 
-    from compiler.bodies import torch_bodies
+    from compiler.collision.bodies import torch_bodies
     from support import REPO
 
     default = (REPO / "compiler" / "data" / "cells" / "irb1400.toml").read_text(encoding="utf-8")

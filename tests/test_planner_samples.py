@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compiler.cell import load_cell
+from compiler.cell.loader import load_cell
 from cad2robot.cli import main
 from compiler.planner import plan
 from importers import load

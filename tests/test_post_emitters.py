@@ -17,7 +17,7 @@ from scipy.spatial.transform import Rotation
 
 import post_fixtures as fx
 from checkers import arla_check, jbi_check, readback
-from compiler.confdata import abb_confdata, yaskawa_rconf
+from compiler.robot.confdata import abb_confdata, yaskawa_rconf
 from compiler.program import ArcControl, Motion, MotionKind, PlannedProgram, Role
 from cad2robot.core.units import m_to_mm, rad_to_deg
 from postprocessors import registry

@@ -84,7 +84,7 @@ def test_a_speed_below_one_step_of_the_unit_is_refused_in_that_unit():
 
 
 def test_the_loader_refuses_a_unit_it_does_not_know(tmp_path):
-    from compiler.cell import default_cell_path
+    from compiler.cell.loader import default_cell_path
 
     path = tmp_path / "cell.toml"
     path.write_text(default_cell_path("hp6").read_text() + '\n[targets.inform]\nspeed_unit = "m/s"\n')
@@ -302,7 +302,7 @@ def test_the_checker_refuses_pulses_where_xyz_belong_and_the_other_way():
 
 
 def test_the_job_kind_and_pulse_data_are_checked_by_the_loader(tmp_path):
-    from compiler.cell import default_cell_path
+    from compiler.cell.loader import default_cell_path
 
     for extra, what in [('job = "pulse"', "'pulse' is not one of 'relative', 'standard'"),
                         ("pulses_per_deg = [1, 2, 3]", "a list of 6 numbers")]:
@@ -313,7 +313,7 @@ def test_the_job_kind_and_pulse_data_are_checked_by_the_loader(tmp_path):
 
 
 def test_the_cli_writes_a_standard_job_of_a_planned_sample_or_refuses_it(tmp_path, capsys):
-    from compiler.cell import default_cell_path
+    from compiler.cell.loader import default_cell_path
 
     from cad2robot import cli
 

@@ -61,7 +61,7 @@ def handmade_plan(program=None, *, q5_dip_deg=None, dip_role=Role.WELD) -> Plann
     The torch points down (-Z of the work object) with x along the travel direction.
     `q5_dip_deg` bends axis 5 to that value in the middle of the first motion of `dip_role`.
     """
-    from compiler.cell import load_cell
+    from compiler.cell.loader import load_cell
     from importers import load
 
     program = program or load(str(BOOK))
@@ -240,9 +240,9 @@ def test_home_pose_by_hand(plan):
 
 
 def test_the_robot_is_drawn_from_its_link_solids(plan, scene):
-    # every robot mesh is the surface of its body's capsules (compiler.robot_geometry), in the
+    # every robot mesh is the surface of its body's capsules (compiler.robot.links), in the
     # body's frame: each vertex on one capsule's surface, and every capsule drawn to its full size
-    from compiler.robot_geometry import robot_solids, segment_distance
+    from compiler.robot.links import robot_solids, segment_distance
 
     solids = robot_solids(plan.robot)
     drawn = {it.kind: it for it in scene.items if it.group == "robot"}

@@ -31,7 +31,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from compiler.robots import get_robot, list_robots
+from compiler.robot.description import get_robot, list_robots
 
 DEG = np.pi / 180
 X, Y, Z = np.eye(3)

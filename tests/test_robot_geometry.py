@@ -7,9 +7,9 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from compiler.errors import CellError
-from compiler.robot_geometry import (
+from compiler.robot.links import (
     OPTIONAL_SOLIDS,
     SOLID_PARAMETERS,
     SOLIDS,
@@ -18,7 +18,7 @@ from compiler.robot_geometry import (
     segment_distance,
     solid_sizes,
 )
-from compiler.robots import get_robot, list_robots
+from compiler.robot.description import get_robot, list_robots
 
 
 @pytest.fixture(scope="module", params=list_robots())

@@ -6,7 +6,7 @@ values CAD files round to, segments down to 1e-6 mm. Before the fixes, a kink of
 a bulge of -0.4142 gave TOPP-RA warnings and then `ValueError: cannot convert float NaN to integer`
 in the trajectory sampling, and a gap just over the join tolerance "toppra found no timing": TOPP-RA
 fails on joint moves under about 1e-4 rad when the path parameter is scaled to [0, 1]
-(compiler/timing.py). The oracle for the timing: the closed-form bang-bang time of a straight move
+(compiler/motion/timing.py). The oracle for the timing: the closed-form bang-bang time of a straight move
 and the limits themselves, checked on a dense resampling.
 """
 
@@ -24,7 +24,7 @@ from hypothesis import strategies as st
 import cad2robot
 from cad2robot.core.errors import Cad2RobotError
 from compiler.errors import PlanningError
-from compiler.timing import ConstantAccelerationMove, toppra_move
+from compiler.motion.timing import ConstantAccelerationMove, toppra_move
 from support import degenerate as dg
 
 ROBOTS = ("irb1400", "irb140", "hp6", "irb1500")

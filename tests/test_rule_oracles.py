@@ -1,9 +1,9 @@
 """Second oracles for four collision, restart and process rules, each unlike the test that guarded it alone:
 
-- the torch against the arm's links (compiler/bodies.py `self_pairs`): pinocchio's joint placements and a
+- the torch against the arm's links (compiler/collision/bodies.py `self_pairs`): pinocchio's joint placements and a
   plain numpy segment distance between the torch's and a link's capsules, against the scene's clearance
   (the first guard: test_planner_collision.py, a plan refused with both names);
-- the restart overlap (compiler/restarts.py): where the TCP is while the arc burns, by pinocchio FK of the
+- the restart overlap (compiler/search/restarts.py): where the TCP is while the arc burns, by pinocchio FK of the
   planned trajectory (the first: the parts' drawn geometry, test_pipe_fillet.py);
 - the RAPID error handler's `weld_off` (postprocessors/rapid.py): the arc output's value, run statement by
   statement as the controller would, when any motion or the arc-established wait raises an error (the first:
@@ -24,9 +24,9 @@ import pytest
 import cad2robot
 import post_fixtures as fx
 from checkers import jbi_check, readback
-from compiler import pinmodel
-from compiler.bodies import LINKS, build_scene, clearances
-from compiler.robot_geometry import robot_solids
+from compiler.robot import pinmodel
+from compiler.collision.bodies import LINKS, build_scene, clearances
+from compiler.robot.links import robot_solids
 from postprocessors import registry
 from support import REPO, SAMPLES
 from support.planned import planned_sample

@@ -1,6 +1,6 @@
 """Every sample on every robot judged from its own sampled trajectory, not from the planner's report.
 
-Oracles: pinocchio forward kinematics and Jacobians (compiler/pinmodel.py; its robot data is checked
+Oracles: pinocchio forward kinematics and Jacobians (compiler/robot/pinmodel.py; its robot data is checked
 against hand-written tables in test_robot_data.py), finite differences of the joint positions, the
 drawn seams of the importer's program (curve geometry) and the labels as drawn. One plan per
 (robot, sample) is shared by every test here (tests/support/planned.py).
@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 from scipy.spatial import cKDTree
 
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from compiler.program import MotionKind
 from importers.ir import SegmentKind
 from support.planned import ROBOTS, SAMPLE_NAMES, planned_sample
@@ -190,6 +190,6 @@ def test_singularity_margins_recomputed_from_the_joint_angles(judged):
     elbow = np.arccos(np.clip(cos, -1, 1))
     assert elbow.min() >= settings.threshold("elbow") - 0.05 * DEG, elbow.min() / DEG
     J = pinmodel.jacobian(j.model, j.frame, sub)
-    J[:, 3:, :] *= 0.1  # angular rows in metres per radian (compiler/margins.py DEFAULT_LENGTH_SCALE_M)
+    J[:, 3:, :] *= 0.1  # angular rows in metres per radian (compiler/robot/margins.py DEFAULT_LENGTH_SCALE_M)
     sigma = np.linalg.svd(J, compute_uv=False)[:, -1]
     assert sigma.min() >= settings.threshold("sigma_min") * 0.98, sigma.min()

@@ -14,8 +14,9 @@ import numpy as np
 import pytest
 
 import cad2robot
-from compiler import pinmodel, transits
-from compiler.bodies import build_scene
+from compiler.robot import pinmodel
+from compiler.motion import transits
+from compiler.collision.bodies import build_scene
 from support import REPO, SAMPLES
 
 pytest.importorskip("ompl", reason="the sampling planner needs the planning extra: pip install 'cad2robot[planning]'")
@@ -91,8 +92,8 @@ sys.path.insert(0, sys.argv[1] + "/tests")
 import test_sampling_planner as t
 import cad2robot
 from pathlib import Path
-from compiler import transits
-from compiler.bodies import build_scene
+from compiler.motion import transits
+from compiler.collision.bodies import build_scene
 cell, _, _ = t.wall_cell(Path(sys.argv[2]))
 scene = build_scene(cell, cad2robot.load(t.SAMPLES / "book_linear_weld.dxf"))
 vias = transits._sampling_planner(cell, scene, t.Q_A, t.Q_B)

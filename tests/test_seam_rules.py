@@ -13,7 +13,7 @@ import pytest
 import trimesh
 
 import cad2robot
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from support import REPO
 
 sys.path.insert(0, str(REPO / "samples"))

@@ -15,7 +15,7 @@ import cad2robot
 import post_fixtures as fx
 from cad2robot import cli
 from checkers import jbi_check
-from compiler.cell import default_cell_path, load_cell
+from compiler.cell.loader import default_cell_path, load_cell
 from compiler.errors import CellError
 from postprocessors import registry
 

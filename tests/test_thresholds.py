@@ -18,8 +18,8 @@ import pytest
 from compiler import constraints
 from compiler.constraints import MarginTable, PathContext, TrajectoryContext
 from compiler.records import Location
-from compiler.robots import get_robot
-from compiler.settings import PlanSettings
+from compiler.robot.description import get_robot
+from compiler.cell.settings import PlanSettings
 from importers.dxf import read_dxf
 from importers.dxf.entities import ocs_matrix
 from support.dxftext import dxf, mm_header, pairs
@@ -112,7 +112,7 @@ def test_margin_thresholds_are_the_documented_defaults():
 
 def test_joint_limit_margin_at_exactly_the_margin_from_each_limit():
     """margins(): the distance to the nearer limit, from the lower and from the upper side."""
-    from compiler.margins import margins
+    from compiler.robot.margins import margins
 
     robot = get_robot("irb1400")
     lo, hi = robot.joint_limits.T

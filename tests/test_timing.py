@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from compiler.timing import quintic_time, speed_profile, toppra_move
+from compiler.motion.timing import quintic_time, speed_profile, toppra_move
 
 
 def test_speed_profile_single_weld_with_1_mm_ramps():
@@ -79,7 +79,7 @@ def test_joint_line_gives_the_bits_of_toppras_spline_through_two_waypoints():
     every value and derivative at grid points, in between, beyond the ends and at a scalar, bit for bit."""
     import toppra
 
-    from compiler.timing import JointLine
+    from compiler.motion.timing import JointLine
 
     rng = np.random.default_rng(11)
     for trial in range(300):
@@ -102,7 +102,7 @@ def test_joint_line_gives_the_bits_of_toppras_spline_through_two_waypoints():
 
 
 def test_toppra_is_imported_without_matplotlib_and_still_finds_pyplot_on_use():
-    """compiler.timing keeps matplotlib out of a compile (toppra imports pyplot only to plot); the
+    """compiler.motion.timing keeps matplotlib out of a compile (toppra imports pyplot only to plot); the
     stand-ins leave sys.modules, and toppra's plt is the real pyplot once used."""
     import subprocess
     import sys

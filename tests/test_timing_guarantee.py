@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 
 import update_golden as ug
-from compiler.cell import load_cell
-from compiler.robots import get_robot
-from compiler.timing import ConstantAccelerationMove, toppra, toppra_move
+from compiler.cell.loader import load_cell
+from compiler.robot.description import get_robot
+from compiler.motion.timing import ConstantAccelerationMove, toppra, toppra_move
 from support.planned import ROBOTS
 
 ALLOWED = 1.001  # the trajectory check's own 0.1 % for rounding (compiler/constraints/joint_velocity.py)
@@ -64,7 +64,7 @@ def test_curved_joint_moves_stay_within_the_limits_between_grid_points(robot_nam
 @pytest.mark.parametrize("robot_name", ROBOTS)
 def test_a_curved_move_is_not_needlessly_slow(robot_name):
     """The guarantee is not bought with a crawl: on the same kind of paths some axis reaches the share
-    of its limit that TOPP-RA is first given (0.8 of the acceleration, compiler/timing.py), and every
+    of its limit that TOPP-RA is first given (0.8 of the acceleration, compiler/motion/timing.py), and every
     move is quicker than the trapezoid in s that bounds |q'| and |q''| over the whole path (the fallback)."""
     robot = get_robot(robot_name)
     v, a = robot.velocity_limits, robot.acceleration_limits

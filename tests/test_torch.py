@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from compiler.torch import reference_directions, sample_piece, slerp_frames, torch_frames
+from compiler.path.torch import reference_directions, sample_piece, slerp_frames, torch_frames
 from cad2robot.core.curves import Arc, Ellipse, Line
 
 

@@ -1,6 +1,6 @@
 """Which faces lie next to each seam sample: found through a k-d tree, decided exactly.
 
-`compiler.torch.adjacent_faces` measures only the (sample, face) pairs inside each face's bounding
+`compiler.path.torch.adjacent_faces` measures only the (sample, face) pairs inside each face's bounding
 sphere; the answer must be the all-pairs answer, and the distance it decides by must be the
 independent closed form of tests/test_collision.py (projection inside the face, else the edges).
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from compiler.torch import _point_triangle_distance, adjacent_faces
+from compiler.path.torch import _point_triangle_distance, adjacent_faces
 from test_collision import point_triangles_distance
 
 

@@ -6,7 +6,7 @@ The oracle is the test's own: pinocchio's joint placements put the link capsules
 cell's torch chain in place at dense samples along each leg (no capsule end point moves more than
 DENSE_STEP_M between two), and plain numpy distances (test_collision.py's closed forms: segment to
 triangle, golden-section search of a box's signed distance) measure them against the drawing's faces
-and the cell's fixtures. Nothing of compiler.bodies, compiler.collision or compiler.transits is used.
+and the cell's fixtures. Nothing of compiler.collision.bodies, compiler.collision or compiler.motion.transits is used.
 """
 
 from __future__ import annotations
@@ -17,9 +17,9 @@ import numpy as np
 import pytest
 
 import cad2robot
-from compiler import pinmodel
+from compiler.robot import pinmodel
 from compiler.program import MotionKind, Role
-from compiler.robot_geometry import robot_solids
+from compiler.robot.links import robot_solids
 from support import REPO
 from support.dxfwriter import DxfWriter
 from support.planned import ROBOTS, SAMPLE_NAMES, planned_sample

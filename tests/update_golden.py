@@ -74,7 +74,7 @@ _PLANS: dict[tuple[str, str], object] = {}
 def planned(sample: str, robot_name: str):
     """The planned program of a sample on a robot with its shipped cell; PlanningError when it does not plan."""
     from cad2robot.api import load
-    from compiler.cell import load_cell
+    from compiler.cell.loader import load_cell
     from compiler.planner import plan
 
     key = (sample, robot_name)

@@ -30,7 +30,7 @@ def run(args) -> int:
 
     cell = cell_from_args(args)  # first: its [seams] section is read by --detect-seams
     if args.verbose:
-        from compiler.cell import origin_lines
+        from compiler.cell.loader import origin_lines
 
         print("\n".join(origin_lines(cell)))
     program = load(args.file, reader_options(args, cell))

@@ -9,7 +9,7 @@ import json
 import os
 import sys
 
-from compiler.robots import get_robot, list_robots
+from compiler.robot.description import get_robot, list_robots
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
 

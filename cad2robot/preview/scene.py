@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from compiler.program import MotionKind, PlannedProgram, Role
-from compiler.robot_geometry import robot_solids
+from compiler.robot.links import robot_solids
 from cad2robot.core.errors import Cad2RobotError
 from importers.ir import SegmentKind
 from cad2robot.core.units import m_to_mm, rad_to_deg
@@ -229,7 +229,7 @@ BODY_COLOURS = (JOINT_COLOUR, ROBOT_COLOUR, ROBOT_COLOUR, ROBOT_COLOUR, ROBOT_CO
 
 
 def robot_link_meshes(robot) -> dict[str, tuple[np.ndarray, np.ndarray, int]]:
-    """The robot's link solids (`compiler.robot_geometry.robot_solids`: conservative capsules) as one
+    """The robot's link solids (`compiler.robot.links.robot_solids`: conservative capsules) as one
     mesh per body (BODY_NAMES), each in that body's own frame: the robot the collision check sees."""
     per_body: dict[int, list] = {}
     for solid in robot_solids(robot):
@@ -406,8 +406,8 @@ def _collision_context(planned: PlannedProgram, cartesian: np.ndarray):
     """(collision scene, near-seam mask) of the trajectory, or (None, None) without a drawing."""
     if planned.weld_program is None:
         return None, None
-    from compiler.bodies import build_scene as collision_scene
-    from compiler.bodies import near_seam
+    from compiler.collision.bodies import build_scene as collision_scene
+    from compiler.collision.bodies import near_seam
 
     scene = collision_scene(planned.cell, planned.weld_program)
     if scene is None:

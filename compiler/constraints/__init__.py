@@ -18,7 +18,7 @@ from typing import Mapping
 import numpy as np
 
 from compiler.records import AxisReading, Failure, Location
-from compiler.settings import PlanSettings, Threshold
+from compiler.cell.settings import PlanSettings, Threshold
 
 class Stage(str, Enum):
     """What a constraint's values are computed from (a str, so it also reads as its old plain name)."""
@@ -54,7 +54,7 @@ class Role(Enum):
 
 @dataclass(frozen=True, eq=False)
 class MarginTable:
-    """The margins of `compiler.margins` per sample (N,), a per-axis joint-limit distance reduced to its minimum."""
+    """The margins of `compiler.robot.margins` per sample (N,), a per-axis joint-limit distance reduced to its minimum."""
 
     wrist_deg: np.ndarray
     shoulder_mm: np.ndarray
@@ -83,12 +83,12 @@ class PathContext:
     speed: np.ndarray  # (N,) TCP speed the sample is driven at
     weld_mask: np.ndarray  # (N,) arc on
     margins: MarginTable | None = None
-    scene: object | None = None  # compiler.bodies.CollisionScene (None: collision not checked)
+    scene: object | None = None  # compiler.collision.bodies.CollisionScene (None: collision not checked)
     near_seam: np.ndarray | None = None  # (N,) where the torch's exempt tip may touch the work
     # the samples run in order along one motion: clearances well above the threshold may be bounds
     sequence: bool = True
     poses: np.ndarray | None = None  # (N, 4, 4) TCP poses in the work object, when known
-    measured: object | None = None  # compiler.bodies.Clearances at these q, when measured already
+    measured: object | None = None  # compiler.collision.bodies.Clearances at these q, when measured already
     reachable: np.ndarray = field(init=False)
 
     def __post_init__(self) -> None:
@@ -103,7 +103,7 @@ class PathContext:
     def clearances(self):
         """The collision scene's clearances at every sample (measured once, shared by the clearance checks)."""
         if self.measured is None:
-            from compiler.bodies import clearances
+            from compiler.collision.bodies import clearances
 
             near = self.weld_mask if self.near_seam is None else self.near_seam
             # the samples of one path in order: the sequence query may skip what is provably clear
@@ -231,7 +231,7 @@ class Constraint:
 
 
 class MarginConstraint(Constraint):
-    """A singularity or limit margin of `compiler.margins`, read from the shared margin table."""
+    """A singularity or limit margin of `compiler.robot.margins`, read from the shared margin table."""
 
     margin_key = ""  # the MarginTable field it reads
     marker = True
@@ -254,11 +254,11 @@ class MarginConstraint(Constraint):
 
 
 class ClearanceConstraint(Constraint):
-    """A collision clearance of the plan's collision scene (compiler/bodies.py), in mm, of the bodies of
-    one kind (`body_kind`, a `compiler.bodies.BodyKind`: which bodies, measured against what), with
+    """A collision clearance of the plan's collision scene (compiler/collision/bodies.py), in mm, of the bodies of
+    one kind (`body_kind`, a `compiler.collision.bodies.BodyKind`: which bodies, measured against what), with
     its closest pair as the detail. The scene is built from the body kinds of the table's clearances."""
 
-    body_kind = None  # compiler.bodies.BodyKind
+    body_kind = None  # compiler.collision.bodies.BodyKind
     unit = "mm"
     per_si = 1000.0  # m -> mm
     report_digits = 1
@@ -328,7 +328,7 @@ def runs(mask: np.ndarray, groups=None) -> list[tuple[int, int]]:
 
 def margin_table(robot, q: np.ndarray, sigma_floor=None, sigma_runs=None) -> MarginTable:
     """margins(robot, q) as a MarginTable, every field (N,) (the per-axis joint-limit distance reduced to its minimum)."""
-    from compiler.margins import margins
+    from compiler.robot.margins import margins
 
     table = margins(robot, q, sigma_floor=sigma_floor, sigma_runs=sigma_runs)
     out = {}

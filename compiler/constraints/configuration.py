@@ -1,7 +1,7 @@
 """Configuration: one robot configuration (one IK branch, axes 4 and 6 unwrapped) covers the whole path.
 
 Said by the configuration search when every sample is reachable but no branch reaches them all without
-a flip (compiler/search.py); no threshold and no values per sample.
+a flip (compiler/search/configurations.py); no threshold and no values per sample.
 """
 
 from __future__ import annotations

@@ -1,13 +1,13 @@
 """Elbow singularity margin: the forearm stays this far from stretched out (the workspace boundary).
 
-docs/sources.md section 3; the margin itself is computed in compiler/margins.py.
+docs/sources.md section 3; the margin itself is computed in compiler/robot/margins.py.
 """
 
 from __future__ import annotations
 
 from cad2robot.core.units import DEG
 from compiler.constraints import MarginConstraint, Role
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class Elbow(MarginConstraint):

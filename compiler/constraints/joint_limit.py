@@ -1,6 +1,6 @@
 """Joint limits: every axis stays this far inside its range (the robot's, narrowed by the cell).
 
-The distance per axis comes from compiler/margins.py; the smallest over the six axes is checked. A
+The distance per axis comes from compiler/robot/margins.py; the smallest over the six axes is checked. A
 failure names that axis, its angle and the limit it is near ("axis 4 at -189.0 deg, limit -180.0 deg").
 """
 
@@ -10,7 +10,7 @@ import numpy as np
 
 from cad2robot.core.units import DEG, rad_to_deg
 from compiler.constraints import MarginConstraint, Role
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class JointLimit(MarginConstraint):

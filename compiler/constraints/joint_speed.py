@@ -10,7 +10,7 @@ import numpy as np
 
 from cad2robot.core.units import rad_to_deg
 from compiler.constraints import PATH, Constraint, Role, Sense
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 def joint_speed_ratio(robot, q: np.ndarray, s: np.ndarray, speed: np.ndarray, per_axis: bool = False) -> np.ndarray:

@@ -5,9 +5,9 @@ this far from the arm (pairs that touch by construction, the torch's own wrist a
 from __future__ import annotations
 
 from cad2robot.core.units import MM
-from compiler.bodies import LINKS
+from compiler.collision.bodies import LINKS
 from compiler.constraints import PATH, ClearanceConstraint
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class LinkClearance(ClearanceConstraint):

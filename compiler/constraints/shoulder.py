@@ -1,13 +1,13 @@
 """Shoulder singularity margin: the wrist centre stays this far from axis 1.
 
-docs/sources.md section 3; the margin itself is computed in compiler/margins.py.
+docs/sources.md section 3; the margin itself is computed in compiler/robot/margins.py.
 """
 
 from __future__ import annotations
 
 from cad2robot.core.units import MM
 from compiler.constraints import MarginConstraint, Role
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class Shoulder(MarginConstraint):

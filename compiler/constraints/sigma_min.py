@@ -1,12 +1,12 @@
 """Manipulability: the smallest singular value of the (length-scaled) Jacobian stays above a floor.
 
-Catches any singularity, including ones the three named margins miss; compiler/margins.py scales the Jacobian.
+Catches any singularity, including ones the three named margins miss; compiler/robot/margins.py scales the Jacobian.
 """
 
 from __future__ import annotations
 
 from compiler.constraints import MarginConstraint
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class SigmaMin(MarginConstraint):

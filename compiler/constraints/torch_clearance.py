@@ -1,14 +1,14 @@
 """Torch clearance: the torch (body, neck, nozzle) stays this far from the workpiece and the fixtures.
 
-The nozzle's tip and the wire may touch the drawing's faces near the seam (compiler/bodies.py, nozzle_exempt_mm).
+The nozzle's tip and the wire may touch the drawing's faces near the seam (compiler/collision/bodies.py, nozzle_exempt_mm).
 """
 
 from __future__ import annotations
 
 from cad2robot.core.units import MM
-from compiler.bodies import TORCH
+from compiler.collision.bodies import TORCH
 from compiler.constraints import PATH, ClearanceConstraint
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class TorchClearance(ClearanceConstraint):

@@ -1,13 +1,13 @@
 """Wrist singularity margin: |axis 5| stays this far from 0, where axes 4 and 6 line up.
 
-docs/sources.md section 3; the margin itself is computed in compiler/margins.py.
+docs/sources.md section 3; the margin itself is computed in compiler/robot/margins.py.
 """
 
 from __future__ import annotations
 
 from cad2robot.core.units import DEG
 from compiler.constraints import MarginConstraint, Role
-from compiler.settings import Field, Threshold
+from compiler.cell.settings import Field, Threshold
 
 
 class Wrist(MarginConstraint):

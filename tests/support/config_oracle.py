@@ -1,4 +1,4 @@
-"""Configuration numbers of a joint vector worked out independently of compiler/confdata.py.
+"""Configuration numbers of a joint vector worked out independently of compiler/robot/confdata.py.
 
 Written from the controller documents' definitions (RAPID confdata; NX100 manual "Manipulator
 Types", docs/sources.md section 7) on pinocchio's joint placements: the read-back tests compare the
@@ -12,10 +12,10 @@ import math
 
 import numpy as np
 
-from compiler import pinmodel
+from compiler.robot import pinmodel
 
 # a value this close to a boundary (deg) counts as on it: IK rounding. 1e-9 rad, the convention of
-# compiler/confdata.py (BOUNDARY_SNAP_RAD): a hair beyond it is in the next quadrant
+# compiler/robot/confdata.py (BOUNDARY_SNAP_RAD): a hair beyond it is in the next quadrant
 _SNAP_DEG = math.degrees(1e-9)
 
 

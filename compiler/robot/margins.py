@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from compiler.kinematics import wrap_to_pi
-from compiler.robots import Robot
+from compiler.robot.kinematics import wrap_to_pi
+from compiler.robot.description import Robot
 from cad2robot.core.units import m_to_mm, rad_to_deg
 
 # Length (m) that makes the angular rows of the Jacobian comparable to the linear ones in

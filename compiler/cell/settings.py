@@ -1,6 +1,6 @@
 """Typed settings of a cell: the schema of one cell-file key (`Field`) and the planner settings in SI.
 
-The cell loader (compiler/cell.py) fills them; constraints and emitters declare their own keys with `Field`.
+The cell loader (compiler/cell/loader.py) fills them; constraints and emitters declare their own keys with `Field`.
 """
 
 from __future__ import annotations
@@ -93,7 +93,7 @@ CELL_KEY = "cell_key"  # the metadata entry of a record field that a cell key fi
 def cell_key(section: str, key: str, kind: str, lo: float | None = None, hi: float | None = None, *,
              default=None, unit: str = "", **more):
     """A record field filled from `[<section>] <key>`: the key's one declaration (kind, range,
-    default in file units, unit) and, from it, the field's SI default. `compiler.cell` reads it."""
+    default in file units, unit) and, from it, the field's SI default. `compiler.cell.loader` reads it."""
     declared = CellKey(section, key, Field(kind, lo, hi, default=default, unit=unit, **more))
     return field(default=declared.field.si_default, metadata={CELL_KEY: declared})
 

@@ -5,7 +5,7 @@ Pure data in SI; the sizes and where each comes from are in compiler/data/robots
 The layout is the same for every arm of the OPW family: the robot's own lengths place each
 capsule's axis, and robots.toml gives its radius (and, where a casting is not centred on the
 kinematic line, how far it reaches sideways, backwards or forwards). Link frames are those of
-`Robot.link_frames` (`compiler.kinematics.LINK_NAMES`): on the link's own axis, base-aligned
+`Robot.link_frames` (`compiler.robot.kinematics.LINK_NAMES`): on the link's own axis, base-aligned
 at all joints zero, x forward and z up in the model convention.
 
     link 0  base       axis 1, from the mounting face up to `top` above it (the fixed foot)
@@ -71,7 +71,7 @@ OPTIONAL_SOLIDS = ("shoulder", "elbow", "forearm")
 class LinkSolid:
     """A capsule fixed to one link: every point within `radius` of the segment p0 -> p1 (link frame, metres)."""
 
-    link: int  # index into compiler.kinematics.LINK_NAMES: 0 base, k = 1..6 the body axis k turns
+    link: int  # index into compiler.robot.kinematics.LINK_NAMES: 0 base, k = 1..6 the body axis k turns
     name: str  # "lower arm", "forearm tube", ...
     p0: np.ndarray  # (3,) m
     p1: np.ndarray  # (3,) m

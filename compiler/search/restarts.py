@@ -14,13 +14,13 @@ import numpy as np
 from cad2robot.core.curves import Arc, Composite, Line
 from cad2robot.core.units import MM
 from compiler import deadline
-from compiler.bodies import clearances
-from compiler.path import build_path
+from compiler.collision.bodies import clearances
+from compiler.path.pieces import build_path
 from compiler.program import Target
 from compiler.records import RestartReport
-from compiler.search import choose_configurations
-from compiler.torch import elementary_pieces
-from compiler.transits import Transit, joint_line, route
+from compiler.search.configurations import choose_configurations
+from compiler.path.torch import elementary_pieces
+from compiler.motion.transits import Transit, joint_line, route
 from importers.ir import Path, Segment, SegmentKind
 
 MAX_PARTS = 6  # a weld is split into at most this many parts (five restarts)
@@ -164,7 +164,7 @@ def split_where_needed(program, models, found, cell, scene, timer, side_hint, ch
 
 def _move_clear(cell, scene, program, before, after, routed: bool) -> bool:
     """Whether the joint move of a restart (from one part's end to the next one's start) keeps both
-    clearances: straight, or (`routed`) with the detours compiler.transits routes over the part."""
+    clearances: straight, or (`routed`) with the detours compiler.motion.transits routes over the part."""
     if scene is None:
         return True
     if routed:  # the detours over the part, not the sampling planner: seconds per try, not minutes

@@ -14,7 +14,7 @@ from scipy.interpolate import CubicSpline, make_interp_spline
 
 from compiler.errors import PlanningError
 from compiler.program import Motion, MotionKind, Role, Target
-from compiler.timing import SpeedProfile, speed_profile, toppra_move
+from compiler.motion.timing import SpeedProfile, speed_profile, toppra_move
 
 JOINT_MOVE_TCP_SPEED_M_S = 1.0  # the `v1000` a controller is given for joint moves (timing is by joint limits)
 
@@ -43,8 +43,8 @@ def home_pose(robot, cell) -> np.ndarray:
 
 def build_motions(cell, paths, solutions, timer, transits=None, notes=None) -> tuple[list[Motion], list[Block]]:
     """Every motion in program order (home, then per path its transit and pieces, then home) and the
-    timing blocks between stops. `transits` (compiler.transits) give the via targets of each joint move;
-    `notes` (path index -> text: the part of a weld split by restarts, compiler.restarts) go into the
+    timing blocks between stops. `transits` (compiler.motion.transits) give the via targets of each joint move;
+    `notes` (path index -> text: the part of a weld split by restarts, compiler.search.restarts) go into the
     comment of the path's first weld motion. `timer` (compiler.timer.StageTimer) gets TOPP-RA's seconds."""
     robot, settings = cell.robot, cell.settings
     motions: list[Motion] = []

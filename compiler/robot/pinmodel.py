@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
-from compiler.robots import Robot
+from compiler.robot.description import Robot
 
 FLANGE_FRAME = "tool0"
 _X, _Y, _Z = np.eye(3)
@@ -73,11 +73,11 @@ def _placements(robot: Robot) -> list[pin.SE3]:
 
 
 def geometry_model(robot: Robot, model: pin.Model) -> pin.GeometryModel:
-    """The robot's link solids (`compiler.robot_geometry.robot_solids`) as coal capsules on the
+    """The robot's link solids (`compiler.robot.links.robot_solids`) as coal capsules on the
     joints of `model` (from `build_model`): link k on joint k, the base on the universe."""
     import coal
 
-    from compiler.robot_geometry import capsule_placement, robot_solids
+    from compiler.robot.links import capsule_placement, robot_solids
 
     geometry = pin.GeometryModel()
     for k, solid in enumerate(robot_solids(robot)):

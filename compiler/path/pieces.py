@@ -16,8 +16,8 @@ from compiler import constraints
 from compiler.errors import PlanningError
 from compiler.program import Role
 from compiler.records import Failure, Location
-from compiler.settings import PlanSettings
-from compiler.torch import (
+from compiler.cell.settings import PlanSettings
+from compiler.path.torch import (
     elementary_pieces,
     frame_between,
     reference_directions,
@@ -57,7 +57,7 @@ class Piece:
     p: np.ndarray  # (n, 3)
     tangent: np.ndarray  # (n, 3)
     s: np.ndarray  # (n,) local path parameter
-    speed: float  # m/s, the label's (the search may slow arc-off pieces: `Solution.speeds` of compiler.search)
+    speed: float  # m/s, the label's (the search may slow arc-off pieces: `Solution.speeds` of compiler.search.configurations)
     arc_on: bool
     zone_end: float  # m, zone at the piece's last target
     seg_offset: float  # distance of the piece start from its segment's start

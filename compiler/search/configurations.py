@@ -13,12 +13,12 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from compiler import constraints, deadline
-from compiler.bodies import clearances, near_seam
+from compiler.collision.bodies import clearances, near_seam
 from compiler.constraints import CheckedValues, ConstraintSet, Role
-from compiler.path import ORIENT_LENGTH, PathSamples
+from compiler.path.pieces import ORIENT_LENGTH, PathSamples
 from compiler.records import Failure
 from compiler.timer import StageTimer
-from compiler.torch import rot_z
+from compiler.path.torch import rot_z
 
 SCORE_CAP = 2.0  # margins beyond twice their threshold count as equally good
 UNREACHABLE = -1e9
@@ -410,7 +410,7 @@ class SolvedAhead:
     q_prev: np.ndarray  # (6,) where the path before was assumed to end (the wrist unwrapping starts there)
     branch: BranchSolution
     margins: constraints.MarginTable | None  # None where the branch reaches no sample
-    measured: object | None  # compiler.bodies.Clearances of the batch's query, None without a scene
+    measured: object | None  # compiler.collision.bodies.Clearances of the batch's query, None without a scene
 
 
 @dataclass(frozen=True, eq=False)

@@ -17,7 +17,7 @@ import numpy as np
 from compiler.errors import CellError
 from compiler.constraints import CONSTRAINTS
 from compiler.program import ArcControl, Cell, CollisionSettings, Fixture, KeyOrigin, ToolData, TorchBody
-from compiler.settings import CellKey, Field, PlanSettings, declared_keys
+from compiler.cell.settings import CellKey, Field, PlanSettings, declared_keys
 from cad2robot.core.units import DEG, deg_to_rad, mm_to_m
 from importers.errors import InputError
 from importers.labels import parse_label
@@ -36,7 +36,7 @@ def _key(section: str, key: str, kind: str, lo: float | None = None, hi: float |
 
 # The keys that fill no one record field: a pose is made of two, the robot's limits of three, the
 # home position is required. Every other key is declared on the record field it fills
-# (compiler/settings.py PlanSettings, compiler/program.py), or by its constraint (compiler/constraints/).
+# (compiler/cell/settings.py PlanSettings, compiler/program.py), or by its constraint (compiler/constraints/).
 LOADER_KEYS = (
     _key("", "robot", "string"),
     _key("", "name", "string"),  # default: the file's stem
@@ -116,7 +116,7 @@ TABLES: dict[str, dict[str, Field]] = {
 
 def default_cell_path(robot_name: str) -> Path:
     """The shipped default cell of a robot, `compiler/data/cells/<robot>.toml`."""
-    from compiler.robots import robot_key
+    from compiler.robot.description import robot_key
 
     name = robot_key(robot_name)
     return Path(str(resources.files("compiler").joinpath(f"{CELL_DIR}/{name}.toml")))
@@ -211,7 +211,7 @@ class _Reader:
         return key.to_si(self.get(key.section, key.key, key.default))
 
     def record(self, record_type, **more):
-        """A record whose every declared field is filled from its cell key (compiler.settings.cell_key)."""
+        """A record whose every declared field is filled from its cell key (compiler.cell.settings.cell_key)."""
         return record_type(**{name: self.read(key) for name, key in declared_keys(record_type).items()}, **more)
 
     def value(self, spec: Field, value, name: str):
@@ -310,7 +310,7 @@ def _over(base: dict, own: dict) -> dict:
 def _base_cell(data: dict, file: str, robot_name: str | None) -> tuple[dict, str] | None:
     """The robot default cell a partial cell builds on: its `base`, or (a file naming no robot) the
     `--robot` one; None for a whole cell (it names its robot and no base)."""
-    from compiler.robots import get_robot
+    from compiler.robot.description import get_robot
 
     base = data.get("base")
     if base is None and ("robot" in data or robot_name is None):
@@ -374,7 +374,7 @@ def load_cell(path: str | Path | None = None, *, robot_name: str | None = None, 
     the `[targets.<name>]` keys; the installed emitters give it (`cad2robot.load_cell` passes it).
     Without it a cell with a [targets] table is refused.
     """
-    from compiler.robots import get_robot, robot_key
+    from compiler.robot.description import get_robot, robot_key
 
     if path is None:
         if robot_name is None:

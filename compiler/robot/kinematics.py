@@ -572,7 +572,7 @@ class ArmKinematics:
         (origin: axis 1 at the base origin, axis 2 at the shoulder, axis 3 at the elbow, axes
         4..6 at the wrist centre) with the model's rotation up to and including axis k; 7 the
         flange, equal to `forward(q)` bit for bit. These are pinocchio's joint placements oMi
-        of `compiler.pinmodel` (joints 1..6) and its tool0 frame.
+        of `compiler.robot.pinmodel` (joints 1..6) and its tool0 frame.
         """
         q, single = _as_batch(q, 6, "q")
         args = (self.geometry, self.joint_signs, self.joint_offsets, self.flange_rotation)

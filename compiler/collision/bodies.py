@@ -14,7 +14,7 @@ import numpy as np
 
 from compiler.collision.shapes import BoxObstacle, CylinderObstacle, MeshObstacle
 from compiler.collision.world import Obstacles, body_pairs_clearance, capsule_pairs_clearance
-from compiler.robot_geometry import robot_solids
+from compiler.robot.links import robot_solids
 
 FLANGE = 7  # index of the flange frame in Robot.link_frames
 CUTOFF_M = 0.100  # clearances beyond this are "at least this much": far bodies cost next to nothing

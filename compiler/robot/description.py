@@ -15,14 +15,14 @@ from importlib import resources
 
 import numpy as np
 
-from compiler import kinematics as kin
-from compiler import robot_geometry
+from compiler.robot import kinematics as kin
+from compiler.robot import links as robot_geometry
 from compiler.errors import CellError
 from cad2robot.core.spatial import rot_y, rot_z
 from cad2robot.core.units import DEG, MM, deg_to_rad, mm_to_m
 
 
-# How a controller states an arm configuration beside a Cartesian target (compiler.confdata
+# How a controller states an arm configuration beside a Cartesian target (compiler.robot.confdata
 # writes each one): ABB confdata, Yaskawa RCONF, or nothing.
 CONFIG_CONVENTIONS = ("abb_confdata", "yaskawa_rconf", "none")
 
@@ -40,7 +40,7 @@ class Robot:
     """A 6-axis arm with a spherical wrist, in SI units (m, rad, s).
 
     Joint values are always in the controller's convention (ABB axes 1-6, Yaskawa S L U R B T
-    in that order). `ik` returns the eight branches in the order of `compiler.kinematics`:
+    in that order). `ik` returns the eight branches in the order of `compiler.robot.kinematics`:
     branch = 4 * arm_back + 2 * elbow_behind + wrist_flip (for ABB this is confdata's cfx).
 
     Poses are in the controller's base frame: for ABB on axis 1 at the foot; for Yaskawa the
@@ -67,9 +67,9 @@ class Robot:
     axis_names: tuple[str, ...] = ("1", "2", "3", "4", "5", "6")
     base_height_m: float = 0.0  # controller base frame above the mounting face (Yaskawa: L-axis height)
     # how the controller writes a configuration next to a Cartesian target: "abb_confdata"
-    # (cf1, cf4, cf6, cfx), "yaskawa_rconf" (///RCONF), or "none"; see compiler.confdata
+    # (cf1, cf4, cf6, cfx), "yaskawa_rconf" (///RCONF), or "none"; see compiler.robot.confdata
     config_convention: str = "none"
-    # conservative link solids, {key: {parameter: m, "src": text}} (compiler.robot_geometry reads them)
+    # conservative link solids, {key: {parameter: m, "src": text}} (compiler.robot.links reads them)
     solid_sizes: Mapping = field(default_factory=lambda: MappingProxyType({}))
     sources: dict = field(default_factory=dict)
     # the solver made from the fields above, once per robot (with_limits makes a new robot)
@@ -125,7 +125,7 @@ class Robot:
     def link_frames(self, q) -> np.ndarray:
         """Base-frame pose of the base, of the body each axis turns (its frame on that axis) and of
         the flange: (6,) -> (8, 4, 4), (N, 6) -> (N, 8, 4, 4), names in
-        `compiler.kinematics.LINK_NAMES`. The last frame is `fk(q)`."""
+        `compiler.robot.kinematics.LINK_NAMES`. The last frame is `fk(q)`."""
         return self.kinematics.link_frames(q)
 
     def jacobian(self, q) -> np.ndarray:

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from compiler.robots import Robot
+from compiler.robot.description import Robot
 
 # A joint value this close (rad) to a quadrant or 180 deg boundary is taken to lie on the
 # boundary: rounding from IK must not move a value that was exactly 90 deg into quadrant 0.
@@ -33,7 +33,7 @@ def abb_confdata(robot: Robot, q):
     quadrants of axes 1, 4 and 6, quadrant n covering [n*90, (n+1)*90) deg, negative for
     negative angles (-90..0 deg is -1). cfx as IRC5 defines it for 6-axis arms:
     4 * (wrist centre behind axis 1) + 2 * (wrist centre behind the lower arm) + (axis 5 < 0),
-    which is exactly the IK branch index of `compiler.kinematics` (Robot.branch).
+    which is exactly the IK branch index of `compiler.robot.kinematics` (Robot.branch).
     RobotWare versions before IRC5 may define or use cfx differently for these arms: the
     emitter of an S4C+ target decides what it writes there.
     """

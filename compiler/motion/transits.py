@@ -15,8 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from compiler import constraints, deadline
-from compiler.bodies import clearances, place_frames
-from compiler.motions import home_pose
+from compiler.collision.bodies import clearances, place_frames
+from compiler.motion.motions import home_pose
 from compiler.program import Target
 from compiler.records import Failure, Location
 

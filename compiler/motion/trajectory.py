@@ -30,7 +30,7 @@ def sample_trajectory(blocks, dt: float) -> tuple[Trajectory, Timeline]:
                             hint="give --time-step-ms (or [sampling] time_step_ms) such as 4")
     bad = [k for k, block in enumerate(blocks) if not (math.isfinite(block.duration) and block.duration >= 0)]
     if bad:
-        # every time law gives a finite duration (compiler.timing); fail closed if one did not
+        # every time law gives a finite duration (compiler.motion.timing); fail closed if one did not
         raise PlanningError(f"motion block {bad[0] + 1} ({blocks[bad[0]].kind}) has no finite duration",
                             hint="report this as a bug, with the drawing")
     total = sum(b.duration for b in blocks)
