@@ -141,7 +141,7 @@ def test_the_turn_search_does_not_take_axis_1_round_through_180_deg():
     # knots 15 mm apart looked slow enough. The search must not offer a candidate whose axes 1, 2, 3
     # or 5 (which cannot go round) differ by more than half a turn between neighbouring knots.
     from compiler import constraints
-    from compiler.search.configurations import configurations as search
+    from compiler.search import configurations as search
     from compiler.path.pieces import build_path
 
     sample = cad2robot.load(SAMPLES / "pipe_on_plate.dxf")

@@ -10,7 +10,7 @@ import compiler.planner as planner
 from compiler.robot import confdata
 from compiler.cell.loader import load_cell
 from compiler.constraints import score_function
-from compiler.search.configurations import configurations as search
+from compiler.search import configurations as search
 from compiler.path.pieces import build_path
 from compiler.robot.confdata import configuration_texts
 from compiler.search.configurations import candidates, knot_search, solve_knots
