@@ -124,19 +124,26 @@ def unit_hint(program, paths, failures, cell) -> str | None:
     p, R = p[pick], R[pick]
     if _reach_any(cell, p, R).all():
         return None
+    for factor, probable in _units_to_try(program, p, cell):
+        if _reach_any(cell, p * factor, R).all():
+            return _unit_advice(program, probable, factor)
+    return None
+
+
+def _units_to_try(program, points, cell, shrink_only: bool = False):
+    """(factor, unit) of the units the drawing may really be in, in UNIT_FACTORS' order: any for a
+    unitless drawing; for stated units only a smaller one, and only when the part as read is larger
+    than the robot's whole reach (twice the reach across)."""
     unitless = program.units == "unitless"
     read_mm = float(getattr(program, "mm_per_unit", 1.0))
-    size_m = float(np.linalg.norm(p.max(axis=0) - p.min(axis=0)))
+    size_m = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
     for factor in UNIT_FACTORS:
         probable = _UNITS.get(round(read_mm * factor, 6))
-        if probable is None:
+        if probable is None or (shrink_only and factor >= 1.0):
             continue
         if not unitless and not (factor < 1.0 and size_m > 2.0 * cell.robot.reach_m):
             continue
-        if not _reach_any(cell, p * factor, R).all():
-            continue
-        return _unit_advice(program, probable, factor, unitless)
-    return None
+        yield factor, probable
 
 
 def unit_hint_far(program, points_wobj: np.ndarray, cell, bound_m: float) -> str | None:
@@ -145,22 +152,16 @@ def unit_hint_far(program, points_wobj: np.ndarray, cell, bound_m: float) -> str
     robot's base, by the same rules for unitless and stated units; None when no unit does."""
     if not len(points_wobj):
         return None
-    unitless = program.units == "unitless"
-    read_mm = float(getattr(program, "mm_per_unit", 1.0))
-    size_m = float(np.linalg.norm(points_wobj.max(axis=0) - points_wobj.min(axis=0)))
-    for factor in UNIT_FACTORS:
-        probable = _UNITS.get(round(read_mm * factor, 6))
-        if probable is None or factor >= 1.0:  # a drawing too far away is not made nearer by growing it
-            continue
-        if not unitless and not size_m > 2.0 * cell.robot.reach_m:
-            continue
+    # a drawing too far away is not brought nearer by growing it
+    for factor, probable in _units_to_try(program, points_wobj, cell, shrink_only=True):
         base = points_wobj * factor @ cell.wobj[:3, :3].T + cell.wobj[:3, 3]
         if np.linalg.norm(base, axis=1).max() <= bound_m:
-            return _unit_advice(program, probable, factor, unitless, what="every point is within the arm's reach")
+            return _unit_advice(program, probable, factor, what="every point is within the arm's reach")
     return None
 
 
-def _unit_advice(program, probable, factor, unitless, what: str = "every weld is in reach") -> str:
+def _unit_advice(program, probable, factor, what: str = "every weld is in reach") -> str:
+    unitless = program.units == "unitless"
     name, plural, insunits = probable
     scale = f"{factor:g} times" if factor > 1.0 else f"1/{1.0 / factor:g} of"
     dxf = program.source_file.lower().endswith(".dxf")
