@@ -15,13 +15,16 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parents[1]
 
 # one plan in a fresh interpreter of one tree; both the tuple-returning load_cell of older trees and
-# today's Cell are understood, so an old checkout can be the base
+# today's Cell, and the flat compiler/ of older trees, are understood, so an old checkout can be the base
 DRIVER = r"""
 import json, sys, time
 sys.path.insert(0, sys.argv[1])
 sys.path.insert(0, sys.argv[1] + "/benchmarks")
 from bench_plan import generated_part
-from compiler.cell.loader import load_cell
+try:
+    from compiler.cell.loader import load_cell
+except ImportError:  # a tree from before compiler/ had rooms
+    from compiler.cell import load_cell
 from compiler.planner import plan
 program = generated_part(int(sys.argv[2]))
 cell = load_cell(robot_name="irb1400")
