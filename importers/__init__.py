@@ -1,4 +1,4 @@
-"""Front end: CAD files (DXF, meshes) -> weld-program IR (`importers.ir`).
+"""Front end: CAD files (DXF, meshes, STEP) -> weld-program IR (`importers.ir`).
 
 `load(path)` picks a reader by the file suffix (`LOADERS`), then builds the program once.
 """
@@ -8,7 +8,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from pathlib import Path as _FilePath
 
-from . import dxf, mesh
+from . import dxf, mesh, step
 from .drawing import Drawing
 from .errors import InputError
 from .limits import ReaderLimits, raise_hint
@@ -31,7 +31,7 @@ def _table(*formats: dict[str, Reader]) -> dict[str, Reader]:
 
 
 # suffix -> reader; the one table of formats, built from the `READERS` entries each format module exports
-LOADERS: dict[str, Reader] = _table(dxf.READERS, mesh.READERS)
+LOADERS: dict[str, Reader] = _table(dxf.READERS, mesh.READERS, step.READERS)
 
 
 def load(path, options: ReaderOptions | None = None, **keywords):

@@ -118,6 +118,7 @@ def segment_json(segment: Segment) -> dict:
             "line": source.line,
             "block_path": list(source.block_path),
             **({"parts": list(source.parts)} if source.parts else {}),
+            **({"part": source.part} if source.part else {}),
         },
     }
 

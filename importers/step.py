@@ -1,0 +1,441 @@
+"""STEP assemblies (AP203, AP214, AP242) -> `Drawing`, read with Open CASCADE (OCP, the `step` extra).
+
+Edges on a presentation layer named with a WELD label are weld paths in their exact geometry (lines,
+arcs, B-splines); the solids' faces, tessellated, are the workpiece, each named by its part.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from cad2robot.core.curves import Arc, Curve, Line, Polyline, Spline
+from .drawing import Drawing, DrawingCurve
+from .errors import InputError
+from .ir import Source
+from .labels import is_weld_layer
+from .options import DEFAULT_READER_OPTIONS, MM_PER_UNIT, ReaderOptions
+
+SUFFIXES = (".step", ".stp")
+INSTALL_HINT = "pip install 'cad2robot[step]'"
+# The workpiece faces are tessellated at most this far from the exact surface (OCCT's linear
+# deflection) and with at most this angle between neighbouring facets' normals. The collision
+# world only needs them to the clearance margins (millimetres), and torch angles are taken from
+# the faces near the seam, which are planar on a fillet joint; a finer mesh costs load time only.
+FACE_DEFLECTION_MM = 0.1
+FACE_ANGLE_RAD = math.radians(20.0)
+# STEP's length unit names (ISO 10303-41 SI_UNIT prefixes on METRE, and the CONVERSION_BASED_UNIT
+# names writers use) as OCCT's `FileUnits` reports them, lower-cased -> our unit name
+_STEP_UNITS = {
+    "millimetre": "mm", "millimeter": "mm", "mm": "mm",
+    "centimetre": "cm", "centimeter": "cm", "cm": "cm",
+    "metre": "m", "meter": "m", "m": "m",
+    "inch": "inch", "in": "inch",
+    "foot": "foot", "ft": "foot",
+}
+_ENTITY_ID = re.compile(rb"^[ \t]*#(\d+)[ \t\r\n]*=", re.MULTILINE)
+
+
+def read_step(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Drawing:
+    """Read a STEP file in millimetres; InputError when OCP is missing, the file is bad or has no seam.
+
+    Of the options it reads the chord tolerance (B-splines and other free-form curves are
+    flattened within it) and `units` (refused when it contradicts the file's own unit: a STEP file
+    always states its unit). `seams` (--detect-seams) is not implemented for STEP yet: refused.
+    """
+    ocp = _ocp(path)
+    if options.seams is not None:
+        raise InputError("--detect-seams is not implemented for STEP files yet", file=path,
+                         hint="put the seam edges on a presentation layer named with a WELD label")
+    reader, document = _read(ocp, path)
+    unit = _file_unit(ocp, reader, path)
+    if options.units is not None and MM_PER_UNIT[options.units] != MM_PER_UNIT[unit]:
+        raise InputError(f"the file is in {unit}, but --units says {options.units}", file=path,
+                         hint="leave --units out for a STEP file: it states its unit")
+    entity_ids = _EntityIds(ocp, reader, path)
+    instances = _instances(ocp, document, path)
+    if not instances:
+        raise InputError("the STEP file has no shapes", file=path, hint="export the assembly's solids")
+
+    curves: list[DrawingCurve] = []
+    faces: list[np.ndarray] = []
+    face_layers: list[str] = []
+    meshed: dict[str, list[tuple[np.ndarray, np.ndarray]]] = {}
+    for instance in instances:
+        for layer, shape in instance.weld_shapes:
+            if _has_faces(ocp, shape):
+                raise InputError(f"a shape of part {instance.part!r} on layer {layer!r} has faces", file=path,
+                                 layer=layer, hint="put only the seam's edges (or sketch curves) on a WELD layer, "
+                                                   "not a solid or a surface")
+            for edge in _edges(ocp, shape):
+                curves.append(_weld_curve(ocp, edge, instance, layer, options.chord_tol_mm, entity_ids, path))
+        if instance.definition not in meshed:
+            meshed[instance.definition] = _triangles(ocp, instance.shape)
+        placed = _placed_triangles(meshed[instance.definition], instance.matrix)
+        faces.append(placed)
+        face_layers.extend([instance.part] * len(placed))
+
+    if not any(is_weld_layer(curve.layer) for curve in curves):
+        raise InputError("the STEP file has no seams: no edge is on a presentation layer named with a WELD label",
+                         file=path, hint="put the seam edges or sketch curves on a layer named "
+                                         "'WELD 0 <current> <voltage> <speed> <zone>' (docs/ir.md)")
+    all_faces = np.concatenate(faces) if faces else np.zeros((0, 3, 3))
+    layers = dict.fromkeys([instance.part for instance in instances] + [curve.layer for curve in curves])
+    return Drawing(
+        file=path,
+        curves=tuple(curves),
+        faces=all_faces,
+        face_layers=tuple(face_layers),
+        points=(),
+        units=unit,
+        scale_to_mm=MM_PER_UNIT[unit],  # OCCT converts the file's unit to the document's millimetres
+        version=entity_ids.schema,
+        encoding="",
+        layers=tuple(layers),
+        chord_tol_mm=options.chord_tol_mm,
+    )
+
+
+READERS = {suffix: read_step for suffix in SUFFIXES}  # what `importers.load` reads with this module
+
+
+# ---------------------------------------------------------------- Open CASCADE
+
+
+class _Ocp:
+    """The OCP modules the reader uses, imported once (a missing extra is found in one place)."""
+
+    def __init__(self) -> None:
+        from OCP import (BRep, BRepAdaptor, BRepMesh, GCPnts, GeomAbs, IFSelect, Message, STEPCAFControl,
+                         TCollection, TDataStd, TDF, TDocStd, TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods,
+                         XCAFDoc, collections)
+
+        self.BRep, self.BRepAdaptor, self.BRepMesh, self.GCPnts = BRep, BRepAdaptor, BRepMesh, GCPnts
+        self.GeomAbs, self.IFSelect, self.STEPCAFControl = GeomAbs, IFSelect, STEPCAFControl
+        self.TCollection, self.TDataStd, self.TDF, self.TDocStd = TCollection, TDataStd, TDF, TDocStd
+        self.TopAbs, self.TopExp, self.TopLoc, self.TopoDS = TopAbs, TopExp, TopLoc, TopoDS
+        self.UnitsMethods, self.XCAFDoc, self.collections = UnitsMethods, XCAFDoc, collections
+        # OCCT reports every read on standard output, which is the JSON of `inspect --json`: its
+        # messages are not ours to print (a failed read is refused with its status instead)
+        messenger = Message.Message.DefaultMessenger_s()
+        for printer in list(messenger.Printers()):
+            messenger.RemovePrinter(printer)
+
+
+_OCP: _Ocp | None = None
+
+
+def _ocp(path: str) -> _Ocp:
+    global _OCP
+    if _OCP is None:
+        try:
+            _OCP = _Ocp()
+        except ImportError:
+            raise InputError("reading STEP needs Open CASCADE (the OCP package), which is not installed",
+                             file=path, hint=INSTALL_HINT) from None
+    return _OCP
+
+
+_STATUS_TEXT = {
+    "IFSelect_RetVoid": "the file holds no STEP data",
+    "IFSelect_RetError": "the file is not valid STEP (a syntax or header error)",
+    "IFSelect_RetFail": "the STEP reader failed on the file",
+    "IFSelect_RetStop": "the STEP reader stopped on the file",
+}
+
+
+def _read(ocp: _Ocp, path: str):
+    """The XCAF reader (its name, colour and layer modes on) and the document it filled, in mm."""
+    reader = ocp.STEPCAFControl.STEPCAFControl_Reader()
+    reader.SetNameMode(True)
+    reader.SetColorMode(True)
+    reader.SetLayerMode(True)
+    try:
+        status = reader.ReadFile(path)
+    except Exception as error:  # OCCT raises Standard_Failure subclasses on some broken files
+        raise InputError(f"cannot read the STEP file: {error}", file=path,
+                         hint="check that the file is complete and is STEP (ISO 10303-21)") from None
+    if status != ocp.IFSelect.IFSelect_ReturnStatus.IFSelect_RetDone:
+        name = status.name
+        raise InputError(f"cannot read the STEP file: {_STATUS_TEXT.get(name, name)} (OCCT {name})", file=path,
+                         hint="check that the file is complete and is STEP (ISO 10303-21)")
+    document = ocp.TDocStd.TDocStd_Document(ocp.TCollection.TCollection_ExtendedString("XmlXCAF"))
+    # the document's unit is what the shapes are converted into: millimetres, set here, not left
+    # to OCCT's session default
+    ocp.XCAFDoc.XCAFDoc_DocumentTool.SetLengthUnit_s(
+        document, 1.0, ocp.UnitsMethods.UnitsMethods_LengthUnit.UnitsMethods_LengthUnit_Millimeter)
+    try:
+        done = reader.Transfer(document)
+    except Exception as error:
+        raise InputError(f"cannot transfer the STEP file's shapes: {error}", file=path,
+                         hint="check the file in the CAD system that wrote it") from None
+    if not done:
+        raise InputError("cannot transfer the STEP file's shapes", file=path,
+                         hint="check the file in the CAD system that wrote it")
+    return reader, document
+
+
+def _file_unit(ocp: _Ocp, reader, path: str) -> str:
+    """The file's one length unit (every shape representation's), by our name."""
+    lengths = ocp.collections.Sequence_TCollection_AsciiString()
+    reader.ChangeReader().FileUnits(lengths, ocp.collections.Sequence_TCollection_AsciiString(),
+                                    ocp.collections.Sequence_TCollection_AsciiString())
+    names = {lengths.Value(k).ToCString().strip() for k in range(1, lengths.Length() + 1)}
+    units = {_STEP_UNITS.get(name.lower()) for name in names}
+    if not names or None in units:
+        unknown = ", ".join(sorted(name for name in names if _STEP_UNITS.get(name.lower()) is None)) or "none"
+        raise InputError(f"the STEP file's length unit is not one cad2robot knows ({unknown})", file=path,
+                         hint="export in millimetres, metres or inches")
+    if len(units) > 1:
+        # OCCT would convert each representation by its own unit, but the drawing states one unit
+        # (what a part out of reach is blamed on): a mixed file is refused rather than guessed at
+        raise InputError(f"the STEP file mixes length units ({', '.join(sorted(names))})", file=path,
+                         hint="export the assembly in one unit")
+    return units.pop()
+
+
+class _EntityIds:
+    """The `#id` of a STEP entity that a shape was made from, where OCCT keeps the link.
+
+    OCCT's model numbers its entities in file order; the file's own ids are read from the data
+    section in that order (most writers number them 1..N, but nothing requires it).
+    """
+
+    def __init__(self, ocp: _Ocp, reader, path: str) -> None:
+        session = reader.ChangeReader().WS()
+        self._transfer = session.TransferReader()
+        model = reader.ChangeReader().Model()
+        # the binding's `Number(entity)` answers 0 for every entity: the ordinal is found by identity
+        self._entities = [model.Value(k) for k in range(1, model.NbEntities() + 1)]
+        self._ordinal = {id(entity): k for k, entity in enumerate(self._entities)}
+        with open(path, "rb") as handle:
+            data = handle.read()
+        header, _, body = data.partition(b"DATA;")
+        ids = [int(number) for number in _ENTITY_ID.findall(body)]
+        self._ids = ids if len(ids) == len(self._entities) else None
+        schema = re.search(rb"FILE_SCHEMA\s*\(\s*\(\s*'([^']*)'", header)
+        self.schema = schema.group(1).decode("ascii", "replace") if schema else ""
+
+    def of(self, shape) -> str | None:
+        entity = self._transfer.EntityFromShapeResult(shape, -1)
+        if entity is None:
+            return None
+        ordinal = self._ordinal.get(id(entity))
+        if ordinal is None:
+            return None
+        return str(self._ids[ordinal] if self._ids is not None else ordinal + 1)
+
+
+@dataclass(frozen=True, eq=False)
+class _Instance:
+    """One placed part: its product name, the assembly chain above it, its shape and placement."""
+
+    part: str
+    assembly_path: tuple[str, ...]
+    definition: str  # the label entry of the part's definition (`0:1:1:3`), shared by its instances
+    shape: object  # TopoDS_Shape in the part's own coordinates (mm)
+    matrix: np.ndarray  # (4, 4) placement of the part in the file's world frame
+    weld_shapes: tuple[tuple[str, object], ...]  # (WELD layer, sub-shape in the part's coordinates)
+
+
+def _instances(ocp: _Ocp, document, path: str) -> list[_Instance]:
+    """Every simple shape of the assembly tree, placed by the product of the placements above it."""
+    main = document.Main()
+    shapes = ocp.XCAFDoc.XCAFDoc_DocumentTool.ShapeTool_s(main)
+    layer_tool = ocp.XCAFDoc.XCAFDoc_DocumentTool.LayerTool_s(main)
+    tool = ocp.XCAFDoc.XCAFDoc_ShapeTool
+    found: list[_Instance] = []
+
+    def layers_of(label) -> list[str]:
+        names = layer_tool.GetLayers(label)
+        return [names.Value(k).ToExtString() for k in range(1, names.Length() + 1)]
+
+    def walk(label, matrix, chain, inherited):
+        name = _name(ocp, label) or "(unnamed)"
+        own = inherited + [layer for layer in layers_of(label) if layer not in inherited]
+        if tool.IsAssembly_s(label):
+            components = ocp.collections.Sequence_TDF_Label()
+            tool.GetComponents_s(label, components)
+            for k in range(1, components.Length() + 1):
+                component = components.Value(k)
+                referred = ocp.TDF.TDF_Label()
+                tool.GetReferredShape_s(component, referred)
+                placement = _matrix(tool.GetLocation_s(component))
+                instance_layers = own + [layer for layer in layers_of(component) if layer not in own]
+                walk(referred, matrix @ placement, chain + (name,), instance_layers)
+            return
+        if not tool.IsSimpleShape_s(label):
+            return
+        shape = tool.GetShape_s(label)
+        weld = [(one_weld_layer(own, name), shape)] if any(is_weld_layer(layer) for layer in own) else []
+        if not weld:  # a whole part on a WELD layer is all seam; otherwise its sub-shapes may be
+            subs = ocp.collections.Sequence_TDF_Label()
+            tool.GetSubShapes_s(label, subs)
+            for k in range(1, subs.Length() + 1):
+                sub_layers = layers_of(subs.Value(k))
+                if any(is_weld_layer(layer) for layer in sub_layers):
+                    weld.append((one_weld_layer(sub_layers, name), tool.GetShape_s(subs.Value(k))))
+        found.append(_Instance(name, chain, _entry(ocp, label), shape, matrix, tuple(weld)))
+
+    def one_weld_layer(layers: list[str], part: str) -> str:
+        welds = [layer for layer in layers if is_weld_layer(layer)]
+        if len(welds) > 1:
+            raise InputError(f"a shape of part {part!r} is on {len(welds)} WELD layers ({', '.join(welds)})",
+                             file=path, layer=welds[0], hint="put each seam on one WELD layer")
+        return welds[0]
+
+    free = ocp.collections.Sequence_TDF_Label()
+    shapes.GetFreeShapes(free)
+    for k in range(1, free.Length() + 1):
+        walk(free.Value(k), np.eye(4), (), [])
+    return found
+
+
+def _entry(ocp: _Ocp, label) -> str:
+    entry = ocp.TCollection.TCollection_AsciiString()
+    ocp.TDF.TDF_Tool.Entry_s(label, entry)
+    return entry.ToCString()
+
+
+def _name(ocp: _Ocp, label) -> str | None:
+    attribute = ocp.TDataStd.TDataStd_Name()
+    if label.FindAttribute(ocp.TDataStd.TDataStd_Name.GetID_s(), attribute):
+        return attribute.Get().ToExtString().strip() or None
+    return None
+
+
+def _matrix(location) -> np.ndarray:
+    """The 4x4 matrix of a TopLoc_Location (its gp_Trsf, scale included)."""
+    trsf = location.Transformation()
+    matrix = np.eye(4)
+    for row in range(3):
+        for column in range(4):
+            matrix[row, column] = trsf.Value(row + 1, column + 1)
+    return matrix
+
+
+def _located(ocp: _Ocp, shape, matrix: np.ndarray):
+    """`shape` moved by the rigid placement `matrix`."""
+    from OCP.gp import gp_Trsf
+
+    trsf = gp_Trsf()
+    trsf.SetValues(*[float(matrix[row, column]) for row in range(3) for column in range(4)])
+    return shape.Moved(ocp.TopLoc.TopLoc_Location(trsf))
+
+
+def _has_faces(ocp: _Ocp, shape) -> bool:
+    return ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_FACE).More()
+
+
+def _edges(ocp: _Ocp, shape) -> list:
+    explorer = ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_EDGE)
+    edges = []
+    while explorer.More():
+        edges.append(ocp.TopoDS.TopoDS.Edge(explorer.Current()))
+        explorer.Next()
+    return edges
+
+
+# ---------------------------------------------------------------- curves
+
+
+def _weld_curve(ocp: _Ocp, edge, instance: _Instance, layer: str, chord_tol_mm: float, entity_ids: _EntityIds,
+                path: str) -> DrawingCurve:
+    """One edge of a WELD layer as a drawing curve in world millimetres, with its provenance."""
+    handle = entity_ids.of(edge)
+    placed = ocp.TopoDS.TopoDS.Edge(_located(ocp, edge, instance.matrix))
+    curve_type = ocp.BRepAdaptor.BRepAdaptor_Curve(placed).GetType().name
+    where = f"part {instance.part!r}" + (f" #{handle}" if handle else "")
+    try:
+        kind, primitive = _primitive(ocp, placed, chord_tol_mm)
+    except (ValueError, RuntimeError) as error:
+        raise InputError(f"cannot use the {curve_type[len('GeomAbs_'):]} edge of {where}: {error}", file=path,
+                         layer=layer, hint="fix or redraw the curve in the CAD system") from None
+    if ocp.TopAbs.TopAbs_Orientation.TopAbs_REVERSED == placed.Orientation():
+        primitive = primitive.reversed()
+    source = Source(path, layer, kind, handle=handle, block_path=instance.assembly_path, part=instance.part)
+    return DrawingCurve(layer, kind, primitive, primitive.flatten(chord_tol_mm), source)
+
+
+def _primitive(ocp: _Ocp, edge, chord_tol_mm: float) -> tuple[str, Curve]:
+    """The exact curve of an edge (mm): lines and circles as themselves, B-splines as splines,
+    any other curve (ellipse, Bezier, offset) as a polyline within the chord tolerance."""
+    curve = ocp.BRepAdaptor.BRepAdaptor_Curve(edge)
+    kind = curve.GetType()
+    types = ocp.GeomAbs.GeomAbs_CurveType
+    first, last = curve.FirstParameter(), curve.LastParameter()
+    if not (math.isfinite(first) and math.isfinite(last) and last > first):
+        raise ValueError(f"its parameter range [{first}, {last}] is not a bounded edge")
+    start, end = _point(curve.Value(first)), _point(curve.Value(last))
+    if kind == types.GeomAbs_Line:
+        return "LINE", Line(start, end)
+    if kind == types.GeomAbs_Circle:
+        circle = curve.Circle()
+        axes = circle.Position()
+        sweep = last - first
+        return ("CIRCLE" if sweep >= 2 * math.pi - 1e-12 else "ARC",
+                Arc(_point(axes.Location()), _direction(axes.Direction()), circle.Radius(), start,
+                    min(sweep, 2 * math.pi)))
+    if kind == types.GeomAbs_BSplineCurve:
+        spline = curve.BSpline()  # a copy, already moved by the edge's placement
+        if spline.IsPeriodic():
+            spline.SetNotPeriodic()
+        if first > spline.FirstParameter() + 1e-12 or last < spline.LastParameter() - 1e-12:
+            spline.Segment(first, last)
+        poles = np.array([_point(spline.Pole(k)) for k in range(1, spline.NbPoles() + 1)])
+        knots = []
+        for k in range(1, spline.NbKnots() + 1):
+            knots.extend([spline.Knot(k)] * spline.Multiplicity(k))
+        weights = ([spline.Weight(k) for k in range(1, spline.NbPoles() + 1)] if spline.IsRational() else None)
+        # OCCT's flat knot vector lacks the two end knots that the (N + p + 1) convention repeats
+        degree = spline.Degree()
+        if len(knots) == len(poles) + degree - 1:
+            knots = [knots[0]] + knots + [knots[-1]]
+        return "SPLINE", Spline(degree, poles, knots, weights)
+    sampler = ocp.GCPnts.GCPnts_QuasiUniformDeflection(curve, chord_tol_mm, first, last)
+    if not sampler.IsDone() or sampler.NbPoints() < 2:
+        raise ValueError("it cannot be flattened within the chord tolerance")
+    points = np.array([_point(sampler.Value(k)) for k in range(1, sampler.NbPoints() + 1)])
+    return "POLYLINE", Polyline(points)
+
+
+def _point(point) -> np.ndarray:
+    return np.array([point.X(), point.Y(), point.Z()])
+
+
+def _direction(direction) -> np.ndarray:
+    return np.array([direction.X(), direction.Y(), direction.Z()])
+
+
+# ---------------------------------------------------------------- faces
+
+
+def _triangles(ocp: _Ocp, shape) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Each face of `shape` as (nodes (V, 3) mm, triangles (T, 3), outward), in the part's coordinates."""
+    ocp.BRepMesh.BRepMesh_IncrementalMesh(shape, FACE_DEFLECTION_MM, False, FACE_ANGLE_RAD, True)
+    explorer = ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_FACE)
+    reversed_face = ocp.TopAbs.TopAbs_Orientation.TopAbs_REVERSED
+    meshes = []
+    while explorer.More():
+        face = ocp.TopoDS.TopoDS.Face(explorer.Current())
+        explorer.Next()
+        location = ocp.TopLoc.TopLoc_Location()
+        mesh = ocp.BRep.BRep_Tool.Triangulation_s(face, location)
+        if mesh is None or mesh.NbTriangles() == 0:
+            continue
+        nodes = np.array([_point(mesh.Node(k)) for k in range(1, mesh.NbNodes() + 1)])
+        triangles = np.array([mesh.Triangle(k).Get() for k in range(1, mesh.NbTriangles() + 1)], dtype=np.int64) - 1
+        if face.Orientation() == reversed_face:
+            triangles = triangles[:, ::-1]
+        matrix = _matrix(location)
+        meshes.append((nodes @ matrix[:3, :3].T + matrix[:3, 3], triangles))
+    return meshes
+
+
+def _placed_triangles(meshes: list[tuple[np.ndarray, np.ndarray]], matrix: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) triangles of one part instance in world millimetres."""
+    placed = [nodes[triangles] @ matrix[:3, :3].T + matrix[:3, 3] for nodes, triangles in meshes]
+    return np.concatenate(placed) if placed else np.zeros((0, 3, 3))
