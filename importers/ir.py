@@ -54,7 +54,7 @@ class Source:
     line: int | None = None  # 1-based line of the entity's `0` group in the DXF file
     block_path: tuple[str, ...] = ()  # INSERT chain the entity was expanded through
     parts: tuple[str, ...] = ()  # a detected seam: the two parts it joins (importers.seams)
-    part: str | None = None  # a STEP edge: the product (part) it belongs to; block_path: the assemblies above
+    part: str | None = None  # a STEP edge: its product (part), also named in `entity`; block_path: assemblies above
 
     def describe(self) -> str:
         text = f"{self.file}"
@@ -63,8 +63,6 @@ class Source:
         text += f" layer {self.layer!r} {self.entity}"
         if self.handle:
             text += f" #{self.handle}"
-        if self.part:
-            text += f" of part {self.part!r}"
         if self.parts:
             text += " between " + " and ".join(repr(part) for part in self.parts)
         return text

@@ -36,6 +36,10 @@ _STEP_UNITS = {
     "inch": "inch", "in": "inch",
     "foot": "foot", "ft": "foot",
 }
+# OCCT names an item that has no name of its own (the curves of an AP203 geometric set, read as an
+# assembly of sub-shapes under their product) by its shape type: such an item belongs to the
+# product above it, and that product's name is the part name
+_TYPE_NAMES = frozenset({"COMPOUND", "COMPSOLID", "SOLID", "SHELL", "FACE", "WIRE", "EDGE", "VERTEX", "SHAPE"})
 _ENTITY_ID = re.compile(rb"^[ \t]*#(\d+)[ \t\r\n]*=", re.MULTILINE)
 
 
@@ -106,21 +110,15 @@ READERS = {suffix: read_step for suffix in SUFFIXES}  # what `importers.load` re
 
 
 class _Ocp:
-    """The OCP modules the reader uses, imported once (a missing extra is found in one place)."""
+    """The OCP modules the reader uses, imported once, in `_ocp` (a missing extra is found in one place)."""
 
-    def __init__(self) -> None:
-        from OCP import (BRep, BRepAdaptor, BRepMesh, GCPnts, GeomAbs, IFSelect, Message, STEPCAFControl,
-                         TCollection, TDataStd, TDF, TDocStd, TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods,
-                         XCAFDoc, collections)
-
-        self.BRep, self.BRepAdaptor, self.BRepMesh, self.GCPnts = BRep, BRepAdaptor, BRepMesh, GCPnts
-        self.GeomAbs, self.IFSelect, self.STEPCAFControl = GeomAbs, IFSelect, STEPCAFControl
-        self.TCollection, self.TDataStd, self.TDF, self.TDocStd = TCollection, TDataStd, TDF, TDocStd
-        self.TopAbs, self.TopExp, self.TopLoc, self.TopoDS = TopAbs, TopExp, TopLoc, TopoDS
-        self.UnitsMethods, self.XCAFDoc, self.collections = UnitsMethods, XCAFDoc, collections
+    def __init__(self, modules) -> None:
+        (self.BRep, self.BRepAdaptor, self.BRepMesh, self.GCPnts, self.GeomAbs, self.gp, self.IFSelect,
+         self.STEPCAFControl, self.TCollection, self.TDataStd, self.TDF, self.TDocStd, self.TopAbs, self.TopExp,
+         self.TopLoc, self.TopoDS, self.UnitsMethods, self.XCAFDoc, self.collections, message) = modules
         # OCCT reports every read on standard output, which is the JSON of `inspect --json`: its
         # messages are not ours to print (a failed read is refused with its status instead)
-        messenger = Message.Message.DefaultMessenger_s()
+        messenger = message.Message.DefaultMessenger_s()
         for printer in list(messenger.Printers()):
             messenger.RemovePrinter(printer)
 
@@ -132,10 +130,15 @@ def _ocp(path: str) -> _Ocp:
     global _OCP
     if _OCP is None:
         try:
-            _OCP = _Ocp()
+            from OCP import (BRep, BRepAdaptor, BRepMesh, GCPnts, GeomAbs, IFSelect, Message, STEPCAFControl,
+                             TCollection, TDataStd, TDF, TDocStd, TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods,
+                             XCAFDoc, collections, gp)
         except ImportError:
             raise InputError("reading STEP needs Open CASCADE (the OCP package), which is not installed",
                              file=path, hint=INSTALL_HINT) from None
+        _OCP = _Ocp((BRep, BRepAdaptor, BRepMesh, GCPnts, GeomAbs, gp, IFSelect, STEPCAFControl, TCollection,
+                     TDataStd, TDF, TDocStd, TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods, XCAFDoc, collections,
+                     Message))
     return _OCP
 
 
@@ -278,7 +281,8 @@ def _instances(ocp: _Ocp, document, path: str) -> list[_Instance]:
                 sub_layers = layers_of(subs.Value(k))
                 if any(is_weld_layer(layer) for layer in sub_layers):
                     weld.append((one_weld_layer(sub_layers, name), tool.GetShape_s(subs.Value(k))))
-        found.append(_Instance(name, chain, _entry(ocp, label), shape, matrix, tuple(weld)))
+        part = chain[-1] if name in _TYPE_NAMES and chain else name
+        found.append(_Instance(part, chain, _entry(ocp, label), shape, matrix, tuple(weld)))
 
     def one_weld_layer(layers: list[str], part: str) -> str:
         welds = [layer for layer in layers if is_weld_layer(layer)]
@@ -319,9 +323,7 @@ def _matrix(location) -> np.ndarray:
 
 def _located(ocp: _Ocp, shape, matrix: np.ndarray):
     """`shape` moved by the rigid placement `matrix`."""
-    from OCP.gp import gp_Trsf
-
-    trsf = gp_Trsf()
+    trsf = ocp.gp.gp_Trsf()
     trsf.SetValues(*[float(matrix[row, column]) for row in range(3) for column in range(4)])
     return shape.Moved(ocp.TopLoc.TopLoc_Location(trsf))
 
@@ -356,7 +358,10 @@ def _weld_curve(ocp: _Ocp, edge, instance: _Instance, layer: str, chord_tol_mm: 
                          layer=layer, hint="fix or redraw the curve in the CAD system") from None
     if ocp.TopAbs.TopAbs_Orientation.TopAbs_REVERSED == placed.Orientation():
         primitive = primitive.reversed()
-    source = Source(path, layer, kind, handle=handle, block_path=instance.assembly_path, part=instance.part)
+    # the entity text is what program comments and messages print: the STEP id and the part go in it
+    # (the handle stays None: it is a DXF handle, and describe() would print the id twice)
+    entity = f"{kind}{f' #{handle}' if handle else ''} of part {instance.part!r}"
+    source = Source(path, layer, entity, block_path=instance.assembly_path, part=instance.part)
     return DrawingCurve(layer, kind, primitive, primitive.flatten(chord_tol_mm), source)
 
 

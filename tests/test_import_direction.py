@@ -37,6 +37,7 @@ DISTRIBUTIONS = {
     "pinocchio": "pin",
     "PIL": "pillow",
     "yaml": "pyyaml",
+    "OCP": "cadquery-ocp-novtk",
 }
 
 # Violations in the tree that are not fixed yet: (file, imported module). Each is to be fixed
