@@ -47,13 +47,15 @@ def read_step(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Dra
     """Read a STEP file in millimetres; InputError when OCP is missing, the file is bad or has no seam.
 
     Of the options it reads the chord tolerance (B-splines and other free-form curves are
-    flattened within it) and `units` (refused when it contradicts the file's own unit: a STEP file
-    always states its unit). `seams` (--detect-seams) is not implemented for STEP yet: refused.
+    flattened within it), `units` (refused when it contradicts the file's own unit: a STEP file
+    always states its unit) and `seams` (the seams where two parts' solids touch are found on the
+    exact B-rep, `importers.step_seams`, and welded with `seams.label`, beside any WELD-layer edges).
     """
     ocp = _ocp(path)
     if options.seams is not None:
-        raise InputError("--detect-seams is not implemented for STEP files yet", file=path,
-                         hint="put the seam edges on a presentation layer named with a WELD label")
+        from .mesh import _check_seam_settings
+
+        _check_seam_settings(options.seams, path)
     reader, document = _read(ocp, path)
     unit = _file_unit(ocp, reader, path)
     if options.units is not None and MM_PER_UNIT[options.units] != MM_PER_UNIT[unit]:
@@ -82,6 +84,8 @@ def read_step(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Dra
         faces.append(placed)
         face_layers.extend([instance.part] * len(placed))
 
+    if options.seams is not None:
+        curves.extend(_detected_seams(ocp, instances, options, path))
     if not any(is_weld_layer(curve.layer) for curve in curves):
         raise InputError("the STEP file has no seams: no edge is on a presentation layer named with a WELD label",
                          file=path, hint="put the seam edges or sketch curves on a layer named "
@@ -103,6 +107,31 @@ def read_step(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Dra
     )
 
 
+def _detected_seams(ocp, instances: list[_Instance], options: ReaderOptions, path: str) -> list[DrawingCurve]:
+    """The fillet seams between the assembly's solids as drawing curves on the seam label."""
+    from .step_seams import Solid, detect
+
+    seams = options.seams
+    solids = [Solid(instance.part, _located(ocp, instance.shape, instance.matrix)) for instance in instances
+              if ocp.TopExp.TopExp_Explorer(instance.shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_SOLID).More()]
+    if len(solids) < 2:
+        raise InputError(f"the file holds {len(solids)} solid(s): a seam needs two parts that touch", file=path,
+                         hint="export the assembly with its parts as separate solids")
+    found = detect(ocp, solids, seams, lambda ocp, edge: _primitive(ocp, edge, options.chord_tol_mm))
+    if not found:
+        raise InputError(
+            "--detect-seams found no seam: no two parts touch along a concave edge of "
+            f"{math.degrees(seams.min_angle_rad):g} to {math.degrees(seams.max_angle_rad):g} deg "
+            f"at least {seams.min_length_m * 1e3:g} mm long",
+            file=path, hint="check that the parts touch (not a gap), or change the cell's [seams] limits")
+    curves = []
+    for number, seam in enumerate(found, start=1):
+        source = Source(path, seams.label, f"seam {number} ({seam.kind})", parts=seam.parts)
+        curves.append(DrawingCurve(seams.label, seam.kind, seam.curve, seam.curve.flatten(options.chord_tol_mm),
+                                   source))
+    return curves
+
+
 READERS = {suffix: read_step for suffix in SUFFIXES}  # what `importers.load` reads with this module
 
 
@@ -110,15 +139,14 @@ READERS = {suffix: read_step for suffix in SUFFIXES}  # what `importers.load` re
 
 
 class _Ocp:
-    """The OCP modules the reader uses, imported once, in `_ocp` (a missing extra is found in one place)."""
+    """The OCP modules the reader uses (by their OCP names), imported once in `_ocp`: a missing
+    extra is found in one place."""
 
-    def __init__(self, modules) -> None:
-        (self.BRep, self.BRepAdaptor, self.BRepMesh, self.GCPnts, self.GeomAbs, self.gp, self.IFSelect,
-         self.STEPCAFControl, self.TCollection, self.TDataStd, self.TDF, self.TDocStd, self.TopAbs, self.TopExp,
-         self.TopLoc, self.TopoDS, self.UnitsMethods, self.XCAFDoc, self.collections, message) = modules
+    def __init__(self, **modules) -> None:
+        self.__dict__.update(modules)
         # OCCT reports every read on standard output, which is the JSON of `inspect --json`: its
         # messages are not ours to print (a failed read is refused with its status instead)
-        messenger = message.Message.DefaultMessenger_s()
+        messenger = self.Message.Message.DefaultMessenger_s()
         for printer in list(messenger.Printers()):
             messenger.RemovePrinter(printer)
 
@@ -130,15 +158,18 @@ def _ocp(path: str) -> _Ocp:
     global _OCP
     if _OCP is None:
         try:
-            from OCP import (BRep, BRepAdaptor, BRepMesh, GCPnts, GeomAbs, IFSelect, Message, STEPCAFControl,
-                             TCollection, TDataStd, TDF, TDocStd, TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods,
-                             XCAFDoc, collections, gp)
+            from OCP import (Bnd, BRep, BRepAdaptor, BRepAlgoAPI, BRepBndLib, BRepClass3d, BRepMesh, GCPnts,
+                             GeomAbs, gp, IFSelect, Message, STEPCAFControl, TCollection, TDataStd, TDF, TDocStd,
+                             TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods, XCAFDoc, collections)
         except ImportError:
             raise InputError("reading STEP needs Open CASCADE (the OCP package), which is not installed",
                              file=path, hint=INSTALL_HINT) from None
-        _OCP = _Ocp((BRep, BRepAdaptor, BRepMesh, GCPnts, GeomAbs, gp, IFSelect, STEPCAFControl, TCollection,
-                     TDataStd, TDF, TDocStd, TopAbs, TopExp, TopLoc, TopoDS, UnitsMethods, XCAFDoc, collections,
-                     Message))
+        _OCP = _Ocp(Bnd=Bnd, BRep=BRep, BRepAdaptor=BRepAdaptor, BRepAlgoAPI=BRepAlgoAPI, BRepBndLib=BRepBndLib,
+                     BRepClass3d=BRepClass3d, BRepMesh=BRepMesh, GCPnts=GCPnts, GeomAbs=GeomAbs,
+                     gp=gp, IFSelect=IFSelect, Message=Message, STEPCAFControl=STEPCAFControl,
+                     TCollection=TCollection, TDataStd=TDataStd, TDF=TDF, TDocStd=TDocStd,
+                     TopAbs=TopAbs, TopExp=TopExp, TopLoc=TopLoc, TopoDS=TopoDS,
+                     UnitsMethods=UnitsMethods, XCAFDoc=XCAFDoc, collections=collections)
     return _OCP
 
 

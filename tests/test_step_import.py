@@ -244,3 +244,88 @@ def test_a_solid_on_a_weld_layer_is_refused_naming_the_part(tmp_path):
     file = write_step(tmp_path / "solid.step", [Part("PLATE", boxes=(BASE,), layer=LABEL)])
     with pytest.raises(InputError, match="part 'PLATE' on layer .* has faces"):
         cad2robot.load(file)
+
+
+# ---------------------------------------------------------------- detected seams
+
+
+def tjoint_lines() -> list[np.ndarray]:
+    """The two toe lines where the web stands on the base, by hand from the boxes' corners (mm)."""
+    (x0, y0, z0), (x1, y1, _) = WEB
+    return [np.array([[x0, y, z0], [x1, y, z0]]) for y in (y0, y1)]
+
+
+def detected_lines(program) -> list[np.ndarray]:
+    return [mm(segment.curve.evaluate(np.array([0.0, 1.0]))) for segment in welds(program)]
+
+
+def same_lines(found, expected, tol_mm) -> bool:
+    """Every expected line is one found line (either direction) within `tol_mm`, and no other."""
+    if len(found) != len(expected):
+        return False
+    left = list(found)
+    for line in expected:
+        for k, candidate in enumerate(left):
+            if min(np.abs(candidate - line).max(), np.abs(candidate[::-1] - line).max()) <= tol_mm:
+                del left[k]
+                break
+        else:
+            return False
+    return True
+
+
+@pytest.mark.parametrize("schema", SCHEMAS)
+def test_detect_seams_finds_the_two_toe_lines_of_a_t_joint_and_not_its_flush_ends(tmp_path, schema):
+    file = write_step(tmp_path / f"t_{schema}.step", [Part("BASE", boxes=(BASE,)), Part("WEB", boxes=(WEB,))],
+                      schema=schema)
+    program = cad2robot.load(file, detect_seams=True, label=LABEL)
+    assert same_lines(detected_lines(program), tjoint_lines(), 0.01)
+    for segment in welds(program):
+        assert segment.curve.kind == "line"  # exact: the section's own line, not a flattening
+        assert segment.source.parts == ("BASE", "WEB") and segment.label.text == LABEL
+
+
+@pytest.mark.parametrize("seed", [4, 5])
+def test_detected_seams_move_with_a_rigid_motion_of_the_whole_assembly(tmp_path, seed):
+    motion = random_rigid_motion(seed)
+    parts = [Part("BASE", boxes=(BASE,), placements=(motion,)), Part("WEB", boxes=(WEB,), placements=(motion,))]
+    program = cad2robot.load(write_step(tmp_path / "moved.step", parts), detect_seams=True, label=LABEL)
+    expected = [moved(motion, line) for line in tjoint_lines()]
+    assert same_lines(detected_lines(program), expected, 0.01)
+
+
+def test_detected_seams_stop_the_setback_short_of_each_corner_of_a_tube_foot(tmp_path):
+    feet = [(40.0, 40.0), (220.0, 40.0), (40.0, 220.0), (220.0, 220.0)]
+    parts = [Part("FRAME_BASE", boxes=(((0.0, 0.0, 0.0), (300.0, 300.0, 10.0)),))] + [
+        Part(f"TUBE {k}", boxes=(((x, y, 10.0), (x + 40.0, y + 40.0, 70.0)),)) for k, (x, y) in enumerate(feet)]
+    program = cad2robot.load(write_step(tmp_path / "tubes.step", parts), detect_seams=True, label=LABEL)
+    setback = 5.0  # the default [seams] setback_mm
+    expected = []
+    for x, y in feet:
+        for fixed in (x, x + 40.0):
+            expected.append(np.array([[fixed, y + setback, 10.0], [fixed, y + 40.0 - setback, 10.0]]))
+        for fixed in (y, y + 40.0):
+            expected.append(np.array([[x + setback, fixed, 10.0], [x + 40.0 - setback, fixed, 10.0]]))
+    assert same_lines(detected_lines(program), expected, 1e-6)
+    # each seam names the base and the tube whose foot it runs along
+    for segment in welds(program):
+        start = mm(segment.curve.start)
+        (k,) = [k for k, (x, y) in enumerate(feet) if x <= start[0] <= x + 40 and y <= start[1] <= y + 40]
+        assert segment.source.parts == ("FRAME_BASE", f"TUBE {k}")
+
+
+def test_detect_seams_refuses_parts_that_do_not_touch(tmp_path):
+    apart = ((0.0, 95.0, 12.0), (300.0, 105.0, 90.0))  # 2 mm over the base
+    file = write_step(tmp_path / "apart.step", [Part("BASE", boxes=(BASE,)), Part("WEB", boxes=(apart,))])
+    with pytest.raises(InputError, match="--detect-seams found no seam"):
+        cad2robot.load(file, detect_seams=True, label=LABEL)
+    assert main(["inspect", str(file), "--detect-seams", "--label", LABEL]) == 2
+
+
+def test_inspect_json_lists_the_detected_seams_with_both_part_names(tmp_path, capfd):
+    file = write_step(tmp_path / "t.step", [Part("BASE", boxes=(BASE,)), Part("WEB", boxes=(WEB,))])
+    assert main(["inspect", str(file), "--detect-seams", "--label", LABEL, "--json"]) == 0
+    document = json.loads(capfd.readouterr().out)
+    segments = [s for path in document["paths"] for s in path["segments"] if s["kind"] == "weld"]
+    assert same_lines([np.array(s["points_mm"])[[0, -1]] for s in segments], tjoint_lines(), 0.01)
+    assert all(s["source"]["parts"] == ["BASE", "WEB"] for s in segments)

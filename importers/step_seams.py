@@ -1,0 +1,187 @@
+"""Fillet seams of a STEP assembly on the exact B-rep: where two parts' solids touch along a concave edge.
+
+The section of two solids (OCCT's `BRepAlgoAPI_Section`) gives every edge where their boundaries
+meet, as exact curves. An edge is a seam when, around its middle, the air between the two parts
+opens by an angle within the settings' range (measured in the plane across the edge, by classifying
+points on a small circle as in part A, in part B or in the air); the flush end edges of a T-joint
+open by 180 deg and are left out. Seams that meet at a corner turning more than the split angle stop
+the set-back short of it, as mesh seams do (importers/seams.py). Millimetres, like every reader.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from cad2robot.core.curves import Arc, Curve, Line
+
+from .seams import SeamSettings
+
+# the circle across an edge on which the air is measured: small enough for thin sheet (far under
+# a 1 mm plate) and large against OCCT's modelling tolerance (1e-7 mm); 72 points find the sectors
+# to 5 deg, and each boundary between air and a part is then bisected to under 0.01 deg
+_PROBE_MM = 0.05
+_PROBES = 72
+_BISECTIONS = 10
+_CLASSIFY_TOL_MM = 1e-6
+_MATCH_MM = 1e-6  # two seam ends this close are one corner
+
+
+@dataclass(frozen=True, eq=False)
+class StepSeam:
+    """A detected seam: its exact curve (mm, starting at its smaller end) and the two parts it joins."""
+
+    curve: Curve
+    kind: str  # "LINE", "ARC" or the curve's type for any other
+    parts: tuple[str, str]
+
+
+@dataclass(frozen=True, eq=False)
+class Solid:
+    """One placed solid instance: its part name and its shape in world millimetres."""
+
+    part: str
+    shape: object
+
+
+def detect(ocp, solids: list[Solid], settings: SeamSettings, primitive) -> list[StepSeam]:
+    """The seams between every two solids whose boxes touch; `primitive(ocp, edge)` gives an
+    edge's exact (kind, curve)."""
+    boxes = []
+    for solid in solids:
+        box = ocp.Bnd.Bnd_Box()
+        ocp.BRepBndLib.BRepBndLib.Add_s(solid.shape, box)
+        box.Enlarge(10 * _PROBE_MM)
+        boxes.append(box)
+    classifiers = [ocp.BRepClass3d.BRepClass3d_SolidClassifier(solid.shape) for solid in solids]
+    found: list[tuple[str, Curve, tuple[str, str]]] = []
+    for a in range(len(solids)):
+        for b in range(a + 1, len(solids)):
+            if boxes[a].IsOut(boxes[b]):
+                continue
+            section = ocp.BRepAlgoAPI.BRepAlgoAPI_Section(solids[a].shape, solids[b].shape, False)
+            section.Approximation(True)  # free-form intersections as B-splines, not polylines
+            section.Build()
+            if not section.IsDone():
+                continue
+            for edge in _edges(ocp, section.Shape()):
+                kind, curve = primitive(ocp, edge)
+                if curve.length * 1e-3 < 1e-9:
+                    continue
+                opening = _air_opening(ocp, curve, (classifiers[a], classifiers[b]))
+                if opening is not None and settings.min_angle_rad <= opening <= settings.max_angle_rad:
+                    found.append((kind, curve, (solids[a].part, solids[b].part)))
+    return _finished(found, settings)
+
+
+def _edges(ocp, shape) -> list:
+    explorer = ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_EDGE)
+    edges = []
+    while explorer.More():
+        edges.append(ocp.TopoDS.TopoDS.Edge(explorer.Current()))
+        explorer.Next()
+    return edges
+
+
+def _air_opening(ocp, curve: Curve, classifiers) -> float | None:
+    """The angle (rad) of the one air sector around the curve's middle between part A and part B;
+    None when the air there is not one sector bounded by the two different parts."""
+    point = curve.evaluate(np.array([0.5]))[0]
+    tangent = curve.derivative(np.array([0.5]))[0]
+    tangent = tangent / np.linalg.norm(tangent)
+    helper = np.eye(3)[int(np.argmin(np.abs(tangent)))]
+    u = np.cross(tangent, helper)
+    u /= np.linalg.norm(u)
+    v = np.cross(tangent, u)
+
+    def where(angle: float) -> int:
+        """0 air, 1 part A, 2 part B, 3 both (an overlap)."""
+        p = point + _PROBE_MM * (math.cos(angle) * u + math.sin(angle) * v)
+        inside = 0
+        for bit, classifier in ((1, classifiers[0]), (2, classifiers[1])):
+            classifier.Perform(ocp.gp.gp_Pnt(*map(float, p)), _CLASSIFY_TOL_MM)
+            if classifier.State() == ocp.TopAbs.TopAbs_State.TopAbs_IN:
+                inside |= bit
+        return inside
+
+    step = 2 * math.pi / _PROBES
+    angles = [(k + 0.5) * step for k in range(_PROBES)]
+    states = [where(angle) for angle in angles]
+    if 3 in states or 1 not in states or 2 not in states or 0 not in states:
+        return None
+    # the air must be one run (on the circle) and have part A on one side and part B on the other
+    starts = [k for k in range(_PROBES) if states[k] == 0 and states[k - 1] != 0]
+    if len(starts) != 1:
+        return None
+    first = starts[0]
+    last = first
+    while states[(last + 1) % _PROBES] == 0:
+        last += 1
+    before, after = states[first - 1], states[(last + 1) % _PROBES]
+    if {before, after} != {1, 2}:
+        return None
+
+    def boundary(solid_angle: float, air_angle: float) -> float:
+        for _ in range(_BISECTIONS):
+            middle = (solid_angle + air_angle) / 2
+            if where(middle) == 0:
+                air_angle = middle
+            else:
+                solid_angle = middle
+        return (solid_angle + air_angle) / 2
+
+    begin = boundary(angles[first] - step, angles[first])
+    end = boundary(angles[first] + (last - first + 1) * step, angles[first] + (last - first) * step)
+    return end - begin
+
+
+def _finished(found: list[tuple[str, Curve, tuple[str, str]]], settings: SeamSettings) -> list[StepSeam]:
+    """The seams set back from every corner that turns by more than the split angle, shorter than
+    the minimum length dropped, each starting at its smaller end (by x, then y, then z)."""
+    setback_mm = settings.setback_m * 1e3
+    ends = [(curve.start, curve.end) for _, curve, _ in found]
+    seams = []
+    for k, (kind, curve, parts) in enumerate(found):
+        cut = [0.0, 0.0]
+        for side, (point, outward) in enumerate(((curve.start, -_tangent(curve, 0.0)), (curve.end, _tangent(curve, 1.0)))):
+            for j, (start, end) in enumerate(ends):
+                if j == k:
+                    continue
+                for other_point, other_away in ((start, _tangent(found[j][1], 0.0)), (end, -_tangent(found[j][1], 1.0))):
+                    if np.linalg.norm(other_point - point) <= _MATCH_MM:
+                        turn = math.acos(float(np.clip(np.dot(outward, other_away), -1.0, 1.0)))
+                        if turn > settings.split_rad:
+                            cut[side] = setback_mm
+        trimmed = _trimmed(curve, cut[0], cut[1])
+        if trimmed is None or trimmed.length * 1e-3 < settings.min_length_m:
+            continue
+        if tuple(np.round(trimmed.end, 6)) < tuple(np.round(trimmed.start, 6)):
+            trimmed = trimmed.reversed()
+        seams.append(StepSeam(trimmed, kind, tuple(sorted(parts))))
+    seams.sort(key=lambda s: tuple(np.round(s.curve.start, 6)) + tuple(np.round(s.curve.end, 6)))
+    return seams
+
+
+def _tangent(curve: Curve, u: float) -> np.ndarray:
+    d = curve.derivative(np.array([u]))[0]
+    return d / np.linalg.norm(d)
+
+
+def _trimmed(curve: Curve, at_start: float, at_end: float) -> Curve | None:
+    """The curve with `at_start` / `at_end` mm cut off its ends (lines and arcs exactly; any other
+    curve is kept whole when it needs no cut, else None: it is not welded into a corner)."""
+    if at_start == 0.0 and at_end == 0.0:
+        return curve
+    length = curve.length
+    if length - at_start - at_end <= 1e-9:
+        return None
+    if isinstance(curve, Line):
+        direction = (curve.p1 - curve.p0) / length
+        return Line(curve.p0 + direction * at_start, curve.p1 - direction * at_end)
+    if isinstance(curve, Arc):
+        turn_start, turn_end = at_start / curve.radius, at_end / curve.radius
+        start = curve.evaluate(np.array([turn_start / curve.sweep]))[0]
+        return Arc(curve.center, curve.normal, curve.radius, start, curve.sweep - turn_start - turn_end)
+    return None
