@@ -11,7 +11,8 @@ compile_s and peak_rss_mb ({"10", "100", "1000", "10000"}: the generated part, D
 null for a size not run, as in --quick), batch_speedup_2_jobs (`batch --jobs 1` time / `--jobs 2` time),
 batch_two_process_ceiling (`batch --jobs 1` time / the time of its two halves run as two independent
 `--jobs 1` batches at once: what two cores of this machine give without any pool), near_seam_s
-(compiler.bodies.near_seam on 10^6 path samples, CPU s; bench_near_seam.py), machine.
+(compiler.bodies.near_seam on 10^6 path samples, CPU s; bench_near_seam.py), step_load_s (a 20-part STEP
+assembly loaded with --detect-seams, median wall s; bench_step.py; null without the `step` extra), machine.
 """
 
 from __future__ import annotations
@@ -199,6 +200,19 @@ def bench_near_seam(config: Config) -> dict:
     return {"near_seam_s": seconds}
 
 
+def bench_step(config: Config) -> dict:
+    import importlib.util
+
+    if importlib.util.find_spec("OCP") is None:
+        log("step: left out, the `step` extra (OCP) is not installed")
+        return {"step_load_s": None}
+    import bench_step
+
+    seconds, seams, _ = bench_step.measure(config.repeat)
+    log(f"step: 20-part STEP assembly with --detect-seams in {seconds:.2f} s ({seams} seams, median of {config.repeat})")
+    return {"step_load_s": seconds}
+
+
 def machine() -> dict:
     cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else None
@@ -214,6 +228,7 @@ MEASURES = {
     "compile": ("compile_s", "peak_rss_mb"),
     "batch": ("batch_speedup_2_jobs", "batch_two_process_ceiling"),
     "near_seam": ("near_seam_s",),
+    "step": ("step_load_s",),
 }
 
 
@@ -223,7 +238,8 @@ def run(config: Config, skip=()) -> dict:
         tmp = Path(tmp)
         measures = {"dxf": lambda: bench_dxf(config, tmp), "ik": lambda: bench_ik(config),
                     "plan": lambda: bench_plan(config), "compile": lambda: bench_compile(config, tmp),
-                    "batch": lambda: bench_batch(config, tmp), "near_seam": lambda: bench_near_seam(config)}
+                    "batch": lambda: bench_batch(config, tmp), "near_seam": lambda: bench_near_seam(config),
+                    "step": lambda: bench_step(config)}
         for name, measure in measures.items():
             if name in skip:
                 result.update(dict.fromkeys(MEASURES[name]))

@@ -20,11 +20,13 @@ from cad2robot.core.curves import Arc, Curve, Line
 from .seams import SeamSettings
 
 # the circle across an edge on which the air is measured: small enough for thin sheet (far under
-# a 1 mm plate) and large against OCCT's modelling tolerance (1e-7 mm); 72 points find the sectors
-# to 5 deg, and each boundary between air and a part is then bisected to under 0.01 deg
+# a 1 mm plate) and large against OCCT's modelling tolerance (1e-7 mm); 24 points find the sectors
+# to 15 deg (a sector narrower than that between two parts is no fillet), and each boundary between
+# air and a part is then bisected to 15 / 2^7 = 0.12 deg (the opening's accuracy against the
+# [seams] angle range)
 _PROBE_MM = 0.05
-_PROBES = 72
-_BISECTIONS = 10
+_PROBES = 24
+_BISECTIONS = 7
 _CLASSIFY_TOL_MM = 1e-6
 _MATCH_MM = 1e-6  # two seam ends this close are one corner
 
@@ -97,19 +99,22 @@ def _air_opening(ocp, curve: Curve, classifiers) -> float | None:
     v = np.cross(tangent, u)
 
     def where(angle: float) -> int:
-        """0 air, 1 part A, 2 part B, 3 both (an overlap)."""
+        """0 air, 1 part A, 2 part B (a point in A is not asked about B: parts that overlap are
+        not told apart here; their section edges run through solid, not along the air)."""
         p = point + _PROBE_MM * (math.cos(angle) * u + math.sin(angle) * v)
-        inside = 0
+        probe = ocp.gp.gp_Pnt(float(p[0]), float(p[1]), float(p[2]))
         for bit, classifier in ((1, classifiers[0]), (2, classifiers[1])):
-            classifier.Perform(ocp.gp.gp_Pnt(*map(float, p)), _CLASSIFY_TOL_MM)
-            if classifier.State() == ocp.TopAbs.TopAbs_State.TopAbs_IN:
-                inside |= bit
-        return inside
+            classifier.Perform(probe, _CLASSIFY_TOL_MM)
+            if classifier.State() == inside_state:
+                return bit
+        return 0
+
+    inside_state = ocp.TopAbs.TopAbs_State.TopAbs_IN
 
     step = 2 * math.pi / _PROBES
     angles = [(k + 0.5) * step for k in range(_PROBES)]
     states = [where(angle) for angle in angles]
-    if 3 in states or 1 not in states or 2 not in states or 0 not in states:
+    if 1 not in states or 2 not in states or 0 not in states:
         return None
     # the air must be one run (on the circle) and have part A on one side and part B on the other
     starts = [k for k in range(_PROBES) if states[k] == 0 and states[k - 1] != 0]
@@ -141,19 +146,28 @@ def _finished(found: list[tuple[str, Curve, tuple[str, str]]], settings: SeamSet
     """The seams set back from every corner that turns by more than the split angle, shorter than
     the minimum length dropped, each starting at its smaller end (by x, then y, then z)."""
     setback_mm = settings.setback_m * 1e3
-    ends = [(curve.start, curve.end) for _, curve, _ in found]
+    # each end of each seam: (point, unit direction pointing away from the seam's inside there)
+    ends = []
+    for _, curve, _ in found:
+        ends.append(((curve.start, -_tangent(curve, 0.0)), (curve.end, _tangent(curve, 1.0))))
+    by_corner: dict[tuple, list[tuple[int, int]]] = {}
+    for k, pair in enumerate(ends):
+        for side, (point, _) in enumerate(pair):
+            by_corner.setdefault(_corner_key(point), []).append((k, side))
     seams = []
     for k, (kind, curve, parts) in enumerate(found):
         cut = [0.0, 0.0]
-        for side, (point, outward) in enumerate(((curve.start, -_tangent(curve, 0.0)), (curve.end, _tangent(curve, 1.0)))):
-            for j, (start, end) in enumerate(ends):
+        for side, (point, outward) in enumerate(ends[k]):
+            for j, other_side in _near(by_corner, point):
                 if j == k:
                     continue
-                for other_point, other_away in ((start, _tangent(found[j][1], 0.0)), (end, -_tangent(found[j][1], 1.0))):
-                    if np.linalg.norm(other_point - point) <= _MATCH_MM:
-                        turn = math.acos(float(np.clip(np.dot(outward, other_away), -1.0, 1.0)))
-                        if turn > settings.split_rad:
-                            cut[side] = setback_mm
+                other_point, other_outward = ends[j][other_side]
+                if np.linalg.norm(other_point - point) > _MATCH_MM:
+                    continue
+                # travel runs on through the corner: out of this seam, into the other one
+                turn = math.acos(float(np.clip(np.dot(outward, -other_outward), -1.0, 1.0)))
+                if turn > settings.split_rad:
+                    cut[side] = setback_mm
         trimmed = _trimmed(curve, cut[0], cut[1])
         if trimmed is None or trimmed.length * 1e-3 < settings.min_length_m:
             continue
@@ -162,6 +176,17 @@ def _finished(found: list[tuple[str, Curve, tuple[str, str]]], settings: SeamSet
         seams.append(StepSeam(trimmed, kind, tuple(sorted(parts))))
     seams.sort(key=lambda s: tuple(np.round(s.curve.start, 6)) + tuple(np.round(s.curve.end, 6)))
     return seams
+
+
+def _corner_key(point: np.ndarray) -> tuple:
+    return tuple(np.floor(np.asarray(point) / (10 * _MATCH_MM)).astype(int))
+
+
+def _near(by_corner: dict, point: np.ndarray) -> list[tuple[int, int]]:
+    """The seam ends filed in the grid cells around `point` (a corner may straddle a cell boundary)."""
+    x, y, z = _corner_key(point)
+    return [end for dx in (-1, 0, 1) for dy in (-1, 0, 1) for dz in (-1, 0, 1)
+            for end in by_corner.get((x + dx, y + dy, z + dz), ())]
 
 
 def _tangent(curve: Curve, u: float) -> np.ndarray:

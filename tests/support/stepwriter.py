@@ -31,12 +31,13 @@ class ArcThrough:
 
 @dataclass(frozen=True)
 class Part:
-    """A named part: boxes (lo, hi corners, mm) fused into one solid, or seam curves (a compound of
-    edges); `layer` puts the whole part on a presentation layer; `placements` are its instances
-    (4x4 matrices, mm), one identity placement by default."""
+    """A named part: boxes (lo, hi corners, mm) fused into one solid less the `holes` boxes, or seam
+    curves (a compound of edges); `layer` puts the whole part on a presentation layer; `placements`
+    are its instances (4x4 matrices, mm), one identity placement by default."""
 
     name: str
     boxes: tuple = ()
+    holes: tuple = ()
     curves: tuple = ()
     layer: str | None = None
     placements: tuple = field(default_factory=lambda: (np.eye(4),))
@@ -51,7 +52,7 @@ def translation(x: float, y: float, z: float) -> np.ndarray:
 def write_step(path, parts: list[Part], *, schema: str = "AP214IS", unit: str = "MM", assembly: str = "ASSEMBLY"):
     """Write `parts` as one assembly named `assembly` to `path` (`unit`: OCCT's `write.step.unit`)."""
     from OCP.BRep import BRep_Builder
-    from OCP.BRepAlgoAPI import BRepAlgoAPI_Fuse
+    from OCP.BRepAlgoAPI import BRepAlgoAPI_Cut, BRepAlgoAPI_Fuse
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge
     from OCP.BRepPrimAPI import BRepPrimAPI_MakeBox
     from OCP.GC import GC_MakeArcOfCircle
@@ -82,6 +83,9 @@ def write_step(path, parts: list[Part], *, schema: str = "AP214IS", unit: str = 
             for lo, hi in part.boxes:
                 box = BRepPrimAPI_MakeBox(gp_Pnt(*map(float, lo)), gp_Pnt(*map(float, hi))).Shape()
                 solid = box if solid is None else BRepAlgoAPI_Fuse(solid, box).Shape()
+            for lo, hi in part.holes:
+                solid = BRepAlgoAPI_Cut(solid, BRepPrimAPI_MakeBox(gp_Pnt(*map(float, lo)),
+                                                                   gp_Pnt(*map(float, hi))).Shape()).Shape()
             shape = solid
         else:
             builder = BRep_Builder()
