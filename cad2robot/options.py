@@ -24,7 +24,7 @@ CELL_SWITCHES = {
 def add_drawing_arguments(parser: argparse.ArgumentParser) -> None:
     """FILE and the reader options, the same on every command that reads a drawing."""
     parser.add_argument("file", metavar="FILE",
-                        help="CAD file with WELD layers (.dxf, or a .glb/.gltf/.obj/.stl/.ply/.off mesh)")
+                        help="CAD file with WELD layers (.dxf, a .step/.stp assembly, or a .glb/.gltf/.obj/.stl/.ply/.off mesh)")
     add_reader_arguments(parser)
 
 

@@ -110,7 +110,7 @@ def test_missing_approach_and_escape_are_marked(tmp_path, capsys):
 @pytest.mark.parametrize(
     "make, words",
     [
-        (lambda d: d / "part.step", ["unknown file type '.step'"]),
+        (lambda d: d / "part.igs", ["unknown file type '.igs'"]),
         (lambda d: weld_only_glb(d / "bad.glb", "WELD 0 150 21.3 0 0"), ["layer 'WELD 0 150 21.3 0 0'", "speed"]),
         (lambda d: d / "missing.dxf", ["no such file"]),
     ],

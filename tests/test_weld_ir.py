@@ -244,8 +244,8 @@ def test_bad_label_error_points_at_the_first_entity_of_the_layer():
 
 
 def test_load_dispatch_errors(tmp_path):
-    with pytest.raises(InputError, match="unknown file type '.step'"):
-        load(tmp_path / "part.step")
+    with pytest.raises(InputError, match="unknown file type '.igs'"):
+        load(tmp_path / "part.igs")
     with pytest.raises(InputError, match="no such file"):
         load(tmp_path / "missing.dxf")
 
@@ -295,8 +295,8 @@ def test_load_reads_a_drawing_with_the_suffix_reader_then_builds_the_program_onc
     with pytest.raises(InputError, match="no such file"):
         load(tmp_path / "b.part")
     assert len(calls) == 1
-    with pytest.raises(InputError, match=r"cad2robot reads \.dxf, \.glb, .*\.part, \.ply, \.stl"):
-        load(tmp_path / "a.step")
+    with pytest.raises(InputError, match=r"cad2robot reads \.dxf, \.glb, .*\.part, \.ply, \.step, \.stl, \.stp"):
+        load(tmp_path / "a.igs")
 
 
 def test_entity_drawn_twice_is_an_error():
