@@ -426,11 +426,9 @@ def _primitive(ocp: _Ocp, edge, chord_tol_mm: float) -> tuple[str, Curve]:
         for k in range(1, spline.NbKnots() + 1):
             knots.extend([spline.Knot(k)] * spline.Multiplicity(k))
         weights = ([spline.Weight(k) for k in range(1, spline.NbPoles() + 1)] if spline.IsRational() else None)
-        # OCCT's flat knot vector lacks the two end knots that the (N + p + 1) convention repeats
-        degree = spline.Degree()
-        if len(knots) == len(poles) + degree - 1:
-            knots = [knots[0]] + knots + [knots[-1]]
-        return "SPLINE", Spline(degree, poles, knots, weights)
+        # a non-periodic OCCT B-spline's multiplicities add up to poles + degree + 1: the flat
+        # knot vector `Spline` takes, as it is
+        return "SPLINE", Spline(spline.Degree(), poles, knots, weights)
     sampler = ocp.GCPnts.GCPnts_QuasiUniformDeflection(curve, chord_tol_mm, first, last)
     if not sampler.IsDone() or sampler.NbPoints() < 2:
         raise ValueError("it cannot be flattened within the chord tolerance")

@@ -22,7 +22,7 @@ from importers.ir import SegmentKind
 
 OCP = pytest.importorskip("OCP", reason="the STEP reader's tests need the `step` extra (in the `test` extra)")
 
-from support.stepwriter import SCHEMAS, ArcThrough, Line, Part, translation, write_step  # noqa: E402
+from support.stepwriter import SCHEMAS, ArcThrough, Line, Part, SplineThrough, translation, write_step  # noqa: E402
 
 LABEL = "WELD 0 180 22.5 8 0"
 BASE = ((0.0, 0.0, 0.0), (300.0, 200.0, 10.0))
@@ -187,6 +187,20 @@ def test_the_seams_move_with_a_rigid_motion_of_the_whole_assembly(tmp_path, seed
     faces = mm(program.workpiece.faces_m)
     names = np.array(program.workpiece.face_layers)
     assert signed_volume(faces[names == "WEB"]) == pytest.approx(300.0 * 10.0 * 80.0, rel=1e-9)
+
+
+@pytest.mark.parametrize("schema", SCHEMAS)
+def test_a_b_spline_on_a_weld_layer_is_a_spline_through_its_points(tmp_path, schema):
+    through = ((40.0, 60.0, 10.0), (90.0, 80.0, 10.0), (140.0, 60.0, 10.0), (190.0, 90.0, 10.0))
+    parts = [Part("PLATE", boxes=(BASE,)), Part("SEAMS", curves=(SplineThrough(through),), layer=LABEL)]
+    program = cad2robot.load(write_step(tmp_path / f"spline_{schema}.step", parts, schema=schema))
+    (weld,) = welds(program)
+    assert weld.curve.kind == "spline"
+    dense = mm(weld.curve.evaluate(np.linspace(0.0, 1.0, 40001)))
+    for point in through:  # every interpolated point lies on the curve read back (dense spacing < 0.01 mm)
+        assert np.linalg.norm(dense - point, axis=1).min() < 0.01
+    assert {tuple(np.round(mm(p), 9)) for p in (weld.curve.start, weld.curve.end)} == {through[0], through[-1]}
+    assert np.all(np.abs(dense[:, 2] - 10.0) < 1e-9)
 
 
 # ---------------------------------------------------------------- the CLI

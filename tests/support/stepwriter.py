@@ -30,6 +30,13 @@ class ArcThrough:
 
 
 @dataclass(frozen=True)
+class SplineThrough:
+    """A cubic B-spline through `points` (OCCT's global interpolation)."""
+
+    points: tuple
+
+
+@dataclass(frozen=True)
 class Part:
     """A named part: boxes (lo, hi corners, mm) fused into one solid less the `holes` boxes, or seam
     curves (a compound of edges); `layer` puts the whole part on a presentation layer; `placements`
@@ -94,6 +101,16 @@ def write_step(path, parts: list[Part], *, schema: str = "AP214IS", unit: str = 
             for curve in part.curves:
                 if isinstance(curve, Line):
                     edge = BRepBuilderAPI_MakeEdge(gp_Pnt(*curve.p0), gp_Pnt(*curve.p1)).Edge()
+                elif isinstance(curve, SplineThrough):
+                    from OCP.GeomAPI import GeomAPI_Interpolate
+                    from OCP.collections import HArray1_gp_Pnt
+
+                    points = HArray1_gp_Pnt(1, len(curve.points))
+                    for k, point in enumerate(curve.points, start=1):
+                        points.SetValue(k, gp_Pnt(*map(float, point)))
+                    interpolation = GeomAPI_Interpolate(points, False, 1e-9)
+                    interpolation.Perform()
+                    edge = BRepBuilderAPI_MakeEdge(interpolation.Curve()).Edge()
                 else:
                     arc = GC_MakeArcOfCircle(gp_Pnt(*curve.p0), gp_Pnt(*curve.mid), gp_Pnt(*curve.p1)).Value()
                     edge = BRepBuilderAPI_MakeEdge(arc).Edge()
