@@ -17,6 +17,7 @@ from .drawing import Drawing, DrawingCurve
 from .errors import InputError
 from .ir import Source
 from .labels import is_weld_layer
+from .limits import raise_hint
 from .options import DEFAULT_READER_OPTIONS, MM_PER_UNIT, ReaderOptions
 
 SUFFIXES = (".step", ".stp")
@@ -56,13 +57,17 @@ def read_step(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Dra
         from .mesh import _check_seam_settings
 
         _check_seam_settings(options.seams, path)
-    reader, document = _read(ocp, path)
+    reader, document = _read(ocp, path, options)
     unit = _file_unit(ocp, reader, path)
     if options.units is not None and MM_PER_UNIT[options.units] != MM_PER_UNIT[unit]:
         raise InputError(f"the file is in {unit}, but --units says {options.units}", file=path,
                          hint="leave --units out for a STEP file: it states its unit")
     entity_ids = _EntityIds(ocp, reader, path)
     instances = _instances(ocp, document, path)
+    if len(instances) > options.limits.max_inserts:
+        # every part instance is placed and meshed like a DXF block placement: the same limit
+        raise InputError(f"the STEP assembly places {len(instances)} part instances, more than the limit of "
+                         f"{options.limits.max_inserts}", file=path, hint=raise_hint("max_inserts", options.limits))
     if not instances:
         raise InputError("the STEP file has no shapes", file=path, hint="export the assembly's solids")
 
@@ -181,8 +186,9 @@ _STATUS_TEXT = {
 }
 
 
-def _read(ocp: _Ocp, path: str):
-    """The XCAF reader (its name, colour and layer modes on) and the document it filled, in mm."""
+def _read(ocp: _Ocp, path: str, options: ReaderOptions):
+    """The XCAF reader (its name, colour and layer modes on) and the document it filled, in mm;
+    a file of more entities than the limit is refused before its shapes are made."""
     reader = ocp.STEPCAFControl.STEPCAFControl_Reader()
     reader.SetNameMode(True)
     reader.SetColorMode(True)
@@ -196,6 +202,11 @@ def _read(ocp: _Ocp, path: str):
         name = status.name
         raise InputError(f"cannot read the STEP file: {_STATUS_TEXT.get(name, name)} (OCCT {name})", file=path,
                          hint="check that the file is complete and is STEP (ISO 10303-21)")
+    limits = options.limits
+    entities = reader.ChangeReader().Model().NbEntities()
+    if entities > limits.max_entities:
+        raise InputError(f"the STEP file has {entities} entities, more than the limit of {limits.max_entities}",
+                         file=path, hint=raise_hint("max_entities", limits))
     document = ocp.TDocStd.TDocStd_Document(ocp.TCollection.TCollection_ExtendedString("XmlXCAF"))
     # the document's unit is what the shapes are converted into: millimetres, set here, not left
     # to OCCT's session default

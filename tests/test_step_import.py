@@ -248,6 +248,18 @@ def test_a_corrupt_step_file_exits_2_naming_the_file_and_the_readers_status(tmp_
     assert "Traceback" not in err
 
 
+def test_the_entity_and_placement_limits_hold_for_step(tmp_path):
+    file = plate_with_seams(tmp_path)
+    entities = len(re.findall(r"^#\d+\s*=", file.read_text(), re.MULTILINE))
+    assert cad2robot.load(file, max_entities=entities).paths
+    with pytest.raises(InputError, match=f"has {entities} entities, more than the limit of {entities - 1}") as error:
+        cad2robot.load(file, max_entities=entities - 1)
+    assert "--max-entities" in error.value.hint
+    assert cad2robot.load(file, max_inserts=2).paths  # the plate and the seam compound
+    with pytest.raises(InputError, match="places 2 part instances, more than the limit of 1"):
+        cad2robot.load(file, max_inserts=1)
+
+
 def test_a_step_file_without_weld_layers_is_refused(tmp_path):
     file = write_step(tmp_path / "bare.step", [Part("PLATE", boxes=(BASE,)), seam_part(layer="SKETCH")])
     with pytest.raises(InputError, match="no edge is on a presentation layer named with a WELD label"):
