@@ -355,3 +355,15 @@ def test_inspect_json_lists_the_detected_seams_with_both_part_names(tmp_path, ca
     segments = [s for path in document["paths"] for s in path["segments"] if s["kind"] == "weld"]
     assert same_lines([np.array(s["points_mm"])[[0, -1]] for s in segments], tjoint_lines(), 0.01)
     assert all(s["source"]["parts"] == ["BASE", "WEB"] for s in segments)
+
+
+def test_inspect_lists_each_part_with_the_weld_paths_on_it(tmp_path, capsys):
+    assert main(["inspect", str(tjoint_with_seams(tmp_path))]) == 0
+    text = capsys.readouterr().out
+    parts = text.split("\nparts:\n", 1)[1].splitlines()
+    assert parts[:3] == ["  BASE: 12 faces, no weld path", "  WEB: 12 faces, no weld path",
+                         "  ASSEMBLY / SEAMS: 0 faces, weld path(s) 1"]
+    file = write_step(tmp_path / "t.step", [Part("BASE", boxes=(BASE,)), Part("WEB", boxes=(WEB,))])
+    assert main(["inspect", str(file), "--detect-seams", "--label", LABEL]) == 0
+    parts = capsys.readouterr().out.split("\nparts:\n", 1)[1].splitlines()
+    assert parts[:2] == ["  BASE: 12 faces, weld path(s) 1, 2", "  WEB: 12 faces, weld path(s) 1, 2"]

@@ -204,8 +204,35 @@ def table(program: WeldProgram, verbose: bool = False) -> str:
             lines.append(
                 f"  {name}: {layer.entities} entities, {_fixed(m_to_mm(layer.length_m), 3)} mm, {layer.faces} faces"
             )
+    lines.extend(_parts(program))
     if program.skipped:
         lines.append("skipped: " + ", ".join(f"{k} {v}" for k, v in sorted(program.skipped.items())))
     if program.warnings:
         lines.append(f"{len(program.warnings)} warning(s), printed on stderr")
     return "\n".join(lines)
+
+
+def _parts(program: WeldProgram) -> list[str]:
+    """A STEP assembly's parts, each with the weld paths on it (drawn on it, or detected beside it)."""
+    if not program.source_file.lower().endswith((".step", ".stp")):
+        return []
+    paths_of: dict[str, list[int]] = {}
+    chains: dict[str, tuple[str, ...]] = {}
+    for p, path in enumerate(program.paths, start=1):
+        for segment in path.welds:
+            source = segment.source
+            for part in ((source.part,) if source.part else ()) + tuple(source.parts):
+                if p not in paths_of.setdefault(part, []):
+                    paths_of[part].append(p)
+                if source.part == part and source.block_path:
+                    chains[part] = source.block_path
+    names = list(dict.fromkeys([name for name, layer in program.workpiece.layers.items() if layer.faces]
+                               + list(paths_of)))
+    lines = ["parts:"] if names else []
+    for name in names:
+        layer = program.workpiece.layers.get(name)
+        where = " / ".join(chains.get(name, ()) + (name,))
+        paths = paths_of.get(name, [])
+        seams = f"weld path(s) {', '.join(map(str, paths))}" if paths else "no weld path"
+        lines.append(f"  {where}: {layer.faces if layer else 0} faces, {seams}")
+    return lines
