@@ -246,7 +246,8 @@ class _EntityIds:
     """The `#id` of a STEP entity that a shape was made from, where OCCT keeps the link.
 
     OCCT's model numbers its entities in file order; the file's own ids are read from the data
-    section in that order (most writers number them 1..N, but nothing requires it).
+    section in that order (most writers number them 1..N, but nothing requires it), and an entity
+    whose id cannot be told for sure is given none.
     """
 
     def __init__(self, ocp: _Ocp, reader, path: str) -> None:
@@ -271,7 +272,9 @@ class _EntityIds:
         ordinal = self._ordinal.get(id(entity))
         if ordinal is None:
             return None
-        return str(self._ids[ordinal] if self._ids is not None else ordinal + 1)
+        # without the file's own numbering (its `#n =` lines did not match OCCT's count) no id is given:
+        # OCCT's ordinal would name another entity of the file
+        return str(self._ids[ordinal]) if self._ids is not None else None
 
 
 @dataclass(frozen=True, eq=False)

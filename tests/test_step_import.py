@@ -120,6 +120,18 @@ def test_the_entity_id_names_the_files_curve_of_that_type(tmp_path, schema):
             assert entities[basis_id] == basis
 
 
+def test_the_entity_id_is_the_files_own_number_when_it_is_not_the_ordinal(tmp_path):
+    text = tjoint_with_seams(tmp_path).read_text()
+    renumbered = tmp_path / "renumbered.step"
+    # every reference and definition renumbered alike: 3n + 100, so no id is the entity's ordinal
+    renumbered.write_text(re.sub(r"#(\d+)", lambda m: f"#{3 * int(m.group(1)) + 100}", text))
+    original = [s.source.entity for s in welds(cad2robot.load(tmp_path / "tjoint_AP214IS.step"))]
+    moved = [s.source.entity for s in welds(cad2robot.load(renumbered))]
+    for before, after in zip(original, moved, strict=True):
+        number = int(re.search(r"#(\d+)", before).group(1))
+        assert after == before.replace(f"#{number}", f"#{3 * number + 100}")
+
+
 def test_the_workpiece_is_each_parts_closed_tessellated_solid(tmp_path):
     program = cad2robot.load(tjoint_with_seams(tmp_path))
     faces = mm(program.workpiece.faces_m)
