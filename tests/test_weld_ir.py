@@ -251,10 +251,13 @@ def test_load_dispatch_errors(tmp_path):
 
 
 def test_loader_table_is_built_from_the_entries_each_format_exports():
-    assert importers.LOADERS == {**dxf.READERS, **mesh.READERS}
-    assert not set(dxf.READERS) & set(mesh.READERS)
+    from importers import step
+
+    assert importers.LOADERS == {**dxf.READERS, **mesh.READERS, **step.READERS}
+    assert not set(dxf.READERS) & set(mesh.READERS) and not (set(dxf.READERS) | set(mesh.READERS)) & set(step.READERS)
     assert set(dxf.READERS) == {".dxf"}
     assert set(mesh.READERS) == {".glb", ".gltf", ".obj", ".off", ".ply", ".stl"}
+    assert set(step.READERS) == {".step", ".stp"}
 
 
 def test_every_reader_takes_the_path_and_the_one_options_record():
