@@ -54,6 +54,7 @@ class Source:
     line: int | None = None  # 1-based line of the entity's `0` group in the DXF file
     block_path: tuple[str, ...] = ()  # INSERT chain the entity was expanded through
     parts: tuple[str, ...] = ()  # a detected seam: the two parts it joins (importers.seams)
+    part: str | None = None  # a STEP edge: its product (part), also named in `entity`; block_path: assemblies above
 
     def describe(self) -> str:
         text = f"{self.file}"

@@ -244,17 +244,20 @@ def test_bad_label_error_points_at_the_first_entity_of_the_layer():
 
 
 def test_load_dispatch_errors(tmp_path):
-    with pytest.raises(InputError, match="unknown file type '.step'"):
-        load(tmp_path / "part.step")
+    with pytest.raises(InputError, match="unknown file type '.igs'"):
+        load(tmp_path / "part.igs")
     with pytest.raises(InputError, match="no such file"):
         load(tmp_path / "missing.dxf")
 
 
 def test_loader_table_is_built_from_the_entries_each_format_exports():
-    assert importers.LOADERS == {**dxf.READERS, **mesh.READERS}
-    assert not set(dxf.READERS) & set(mesh.READERS)
+    from importers import step
+
+    assert importers.LOADERS == {**dxf.READERS, **mesh.READERS, **step.READERS}
+    assert not set(dxf.READERS) & set(mesh.READERS) and not (set(dxf.READERS) | set(mesh.READERS)) & set(step.READERS)
     assert set(dxf.READERS) == {".dxf"}
     assert set(mesh.READERS) == {".glb", ".gltf", ".obj", ".off", ".ply", ".stl"}
+    assert set(step.READERS) == {".step", ".stp"}
 
 
 def test_every_reader_takes_the_path_and_the_one_options_record():
@@ -295,8 +298,8 @@ def test_load_reads_a_drawing_with_the_suffix_reader_then_builds_the_program_onc
     with pytest.raises(InputError, match="no such file"):
         load(tmp_path / "b.part")
     assert len(calls) == 1
-    with pytest.raises(InputError, match=r"cad2robot reads \.dxf, \.glb, .*\.part, \.ply, \.stl"):
-        load(tmp_path / "a.step")
+    with pytest.raises(InputError, match=r"cad2robot reads \.dxf, \.glb, .*\.part, \.ply, \.step, \.stl, \.stp"):
+        load(tmp_path / "a.igs")
 
 
 def test_entity_drawn_twice_is_an_error():
