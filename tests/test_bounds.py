@@ -301,8 +301,13 @@ def near_seam_all_pairs(points, weld, reach_m, rows=None, seam_stride=1):
     return out
 
 
+@pytest.mark.parametrize("by", ["tree", "table"])
 @pytest.mark.parametrize("seed", range(6))
-def test_near_seam_answers_as_all_pairs_did(seed):
+def test_near_seam_answers_as_all_pairs_did(seed, by, monkeypatch):
+    import compiler.collision.bodies as bodies
+
+    # short paths are measured all pairs, long ones through the k-d tree: both give the oracle's bits
+    monkeypatch.setattr(bodies, "ALL_PAIRS_MAX", 0 if by == "tree" else 10**9)
     rng = np.random.default_rng(seed)
     n = int(rng.integers(50, 3000))
     points = rng.uniform(-0.3, 0.3, (n, 3)) + rng.uniform(-2, 2, 3)
@@ -323,7 +328,10 @@ def test_near_seam_answers_as_all_pairs_did(seed):
     assert np.array_equal(got, expected)
 
 
-def test_near_seam_on_a_grid_of_exact_distances():
+def test_near_seam_on_a_grid_of_exact_distances(monkeypatch):
+    import compiler.collision.bodies as bodies
+
+    monkeypatch.setattr(bodies, "ALL_PAIRS_MAX", 0)  # through the tree
     # integers in mm scaled to m: many distances meet the reach exactly
     g = np.arange(0, 40, dtype=float)
     points = np.stack(np.meshgrid(g, g, [0.0, 3.0, 4.0]), axis=-1).reshape(-1, 3) * 1e-3

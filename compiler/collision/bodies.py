@@ -308,6 +308,7 @@ class Clearances:
 
 
 NEAR_SEAM_SLACK = 1e-9  # relative: the k-d tree's distances and numpy's norms differ by far less
+ALL_PAIRS_MAX = 100_000  # sample pairs up to which near_seam measures them all (a few MB, cheaper than a tree)
 
 
 def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.ndarray | None = None,
@@ -316,7 +317,8 @@ def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.nda
     (default: every other one) whose TCP `points` (N, 3) lie within `reach_m` of a weld sample (every
     `seam_stride`-th of them: the caller widens `reach_m` by their spacing).
 
-    n log n: a k-d tree of the seam samples finds each sample's nearest one. Its distance is summed
+    n log n: past ALL_PAIRS_MAX pairs (a path of a few hundred samples is measured all pairs, the
+    table's own bits), a k-d tree of the seam samples finds each sample's nearest one. Its distance is summed
     in its own order, so where it lies within NEAR_SEAM_SLACK of `reach_m` the sample is decided by
     numpy's norm to every seam sample in that ball, as the all-pairs table did: the same bits."""
     from scipy.spatial import cKDTree
@@ -327,6 +329,10 @@ def near_seam(points: np.ndarray, weld: np.ndarray, reach_m: float, rows: np.nda
     seam = points[weld][::seam_stride]
     others = np.flatnonzero(~weld if rows is None else rows & ~weld)
     if not len(others):
+        return out
+    if len(others) * len(seam) <= ALL_PAIRS_MAX:  # a short path: the table is cheaper than building a tree
+        gap = np.linalg.norm(points[others, None, :] - seam[None, :, :], axis=2).min(axis=1)
+        out[others] = gap <= reach_m
         return out
     slack = NEAR_SEAM_SLACK * reach_m
     tree = cKDTree(seam, balanced_tree=False, compact_nodes=False)  # built faster, answers the same
