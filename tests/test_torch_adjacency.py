@@ -24,6 +24,14 @@ def soup(rng, count, size=0.05):
     return centres + rng.normal(scale=size, size=(count, 3, 3))
 
 
+@pytest.fixture(autouse=True)
+def through_the_tree(monkeypatch):
+    """Every test measures through the k-d tree (short seams are measured all pairs, by the same formula)."""
+    import compiler.path.torch as torch
+
+    monkeypatch.setattr(torch, "ALL_PAIRS_MAX", 0)
+
+
 @pytest.mark.parametrize("seed", range(6))
 def test_the_tree_finds_exactly_the_faces_all_pairs_finds(seed):
     rng = np.random.default_rng(seed)

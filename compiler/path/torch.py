@@ -101,6 +101,9 @@ def _point_triangle_distance(p, a, b, c) -> np.ndarray:
     return np.linalg.norm(p - closest, axis=-1)
 
 
+ALL_PAIRS_MAX = 100_000  # (sample, face) pairs up to which adjacent_faces measures them all
+
+
 def adjacent_faces(points: np.ndarray, tri: np.ndarray, tolerance: float) -> np.ndarray:
     """(N, F) bool: which triangles (F, 3, 3) lie within `tolerance` of each point (N, 3).
 
@@ -113,6 +116,8 @@ def adjacent_faces(points: np.ndarray, tri: np.ndarray, tolerance: float) -> np.
     out = np.zeros((n, f), dtype=bool)
     if n == 0 or f == 0:
         return out
+    if n * f <= ALL_PAIRS_MAX:  # a short seam by few faces: every pair is cheaper than building a tree
+        return _point_triangle_distance(points[:, None, :], tri[None, :, 0], tri[None, :, 1], tri[None, :, 2]) <= tolerance
     lo, hi = tri.min(axis=1), tri.max(axis=1)
     centre = 0.5 * (lo + hi)
     # the sphere's radius with a margin for the rounding of the box and of the tree's own distances
