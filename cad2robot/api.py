@@ -144,14 +144,15 @@ class EmitOptions:
     `target`: a target name (`cad2robot targets`), None for the robot's own language. `simulate`:
     the same motion with the arc never lit (under its own name). `force_target`: write a language
     that is not the robot controller's. `name`: the program's name (module, routine, file), held to
-    the target's rules; None names it after the drawing. `main`: RAPID, also a `main` that calls it.
+    the target's rules; None names it after the drawing. `main`: RAPID, also a `main` that calls it
+    (True), or none (False); None: the target's default (`rapid-s4c` writes one, `rapid` not).
     """
 
     target: str | None = None
     simulate: bool = False
     force_target: bool = False
     name: str | None = None
-    main: bool = False
+    main: bool | None = None
 
 
 @dataclass(frozen=True)
@@ -211,7 +212,7 @@ def _program_options(emitter) -> tuple[str, ...]:
 
 
 def emit(planned, target: str | None = None, simulate: bool = False, *, force_target: bool = False,
-         name: str | None = None, main: bool = False, options: EmitOptions | None = None) -> dict[str, bytes]:
+         name: str | None = None, main: bool | None = None, options: EmitOptions | None = None) -> dict[str, bytes]:
     """The program files of a plan: {file name: exact bytes}. Default target: the robot's language.
 
     `options` is an `EmitOptions` record; or give its fields as keywords (`target`, `simulate`,
@@ -230,7 +231,7 @@ def emit(planned, target: str | None = None, simulate: bool = False, *, force_ta
                             "no program can be made from it", failures=planned.report.failures,
                             hint="run `cad2robot check` for the list")
     chosen, emitter = choose_target(planned.robot, options.target, options.force_target)
-    program = {key: value for key, value in (("name", options.name), ("main", options.main)) if value}
+    program = {key: value for key, value in (("name", options.name), ("main", options.main)) if value is not None}
     takes = _program_options(emitter)
     for key in program:  # a plug-in that is no `Emitter` may not take them: say so, do not crash
         if key not in takes:
@@ -270,7 +271,7 @@ class CompiledFiles:
 
 def compile_files(path, cell, target: str | None = None, *, reading: ReaderOptions | None = None,
                   emitting: EmitOptions | None = None, progress=None, warn=None, max_plan_s: float | None = None,
-                  simulate: bool = False, force_target: bool = False, name: str | None = None, main: bool = False,
+                  simulate: bool = False, force_target: bool = False, name: str | None = None, main: bool | None = None,
                   reader_options: dict | None = None) -> CompiledFiles:
     """Load, plan and emit one drawing for a loaded `Cell`, writing nothing: the one code path of
     `compile` and of every `batch` job. The programs depend on the drawing's file name, not its folder.
@@ -350,7 +351,7 @@ def refuse_overwriting_another_program(outputs: dict) -> None:
 def compile(path, robot: str | None = None, target: str | None = None, out_dir=".", *, cell=None,
             cell_file=None, reading: ReaderOptions | None = None, emitting: EmitOptions | None = None,
             compiling: CompileOptions | None = None, simulate: bool = False, force_target: bool = False,
-            name: str | None = None, main: bool = False, report=None, trajectory=None, preview=None, progress=None,
+            name: str | None = None, main: bool | None = None, report=None, trajectory=None, preview=None, progress=None,
             warn=None, cache=None, max_plan_s: float | None = None, reader_options: dict | None = None) -> CompileResult:
     """Load, plan and emit one drawing, then write the program (and the asked-for extras) atomically.
 

@@ -152,6 +152,9 @@ class PlanSettings:
     generated_speed_m_s: float = cell_key("torch", "approach_speed_mm_s", "number", 1.0, 1000.0, default=50.0,
                                           unit="mm/s")
     joint_move_speed_ratio: float = cell_key("joints", "joint_move_speed_ratio", "number", 0.01, 1.0, default=1.0)
+    # the first move of a program starts from wherever the robot stands (unknown, never planned or
+    # checked): the emitters write it as a joint move to home at this share of the joint speeds
+    first_move_speed_ratio: float = cell_key("motion", "first_move_speed_ratio", "number", 0.01, 1.0, default=0.1)
     # path samples at most this far apart, and the torch turns at most this much between them
     max_step_m: float = cell_key("sampling", "max_step_mm", "number", 0.01, 1.0, default=1.0, unit="mm")
     max_step_rad: float = cell_key("sampling", "max_step_deg", "number", 0.01, 1.0, default=1.0, unit="deg")

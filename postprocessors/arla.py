@@ -115,8 +115,14 @@ class ArlaEmitter(Emitter):
     def precision(self, zone: float) -> str:
         return "fine" if text.trimmed(m_to_mm(zone), 1) == "0" else f"zone {text.trimmed(m_to_mm(zone), 1)}"
 
-    def speed(self, motion) -> str:
-        return text.trimmed(m_to_mm(motion.speed_m_s), 1)
+    def speed(self, motion, move: Move | None = None) -> str:
+        """The TCP speed in mm/s; a joint move the lowering slowed (the first) at its share of the
+        plan's, as the dialect's joint moves take a speed, not a share of the joint limits."""
+        speed = m_to_mm(motion.speed_m_s)
+        if move is not None and move.joint_share is not None:
+            planned = motion.joint_speed_fraction or self.cell.settings.joint_move_speed_ratio
+            speed *= move.joint_share / float(planned)
+        return text.trimmed(speed, 1)
 
     # ---------------------------------------------------------------- statements
 
@@ -124,7 +130,7 @@ class ArlaEmitter(Emitter):
         return ("  ! " + self.safe_comment(line)).rstrip()
 
     def move(self, point: str, how: str, motion, step: Move) -> list[str]:
-        return [f"  move {point} {how} speed {self.speed(motion)} {self.precision(step.zone_m)};"]
+        return [f"  move {point} {how} speed {self.speed(motion, step)} {self.precision(step.zone_m)};"]
 
     def abs_joint_motion(self, motion, move):
         return self.move(self.point(motion.target).name, "joint", motion, move)

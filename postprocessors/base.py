@@ -19,7 +19,8 @@ from cad2robot.core.units import m_to_mm, rad_to_deg
 from . import text
 from .errors import EmitError, OptionError, ZoneError
 from .lowering import (ArcChange, ArcOff, ArcOn, Move, Note, Provenance, Step, Unsupported, comment_provenance,
-                       planned_moves, simulate_the_arc, stop_where_the_arc_switches, switch_the_arc)
+                       planned_moves, simulate_the_arc, slow_the_first_move, stop_where_the_arc_switches,
+                       switch_the_arc)
 
 
 # Every program says in a header comment which drawing and program it is (`Emitter.program_id`):
@@ -49,6 +50,11 @@ class WeldValues:
     current_a: float
     voltage_v: float
     wire_feed_m_min: float | None
+
+    def wire_feed(self) -> float:
+        """The wire feed to write, m/min: the label's, or 0 (the power source's own synergic value)
+        when it gives none, written all the same so that no earlier value stays set."""
+        return 0.0 if self.wire_feed_m_min is None else self.wire_feed_m_min
 
     def describe(self) -> str:
         parts = [f"{text.trimmed(self.current_a, 1)} A", f"{text.trimmed(self.voltage_v, 2)} V"]
@@ -118,6 +124,7 @@ class Emitter:
     # to it, a name made from the drawing's is cut to it (text.NameRules.derived)
     name_rules = text.NameRules(32)
     writes_main = False  # `--main`: the language can add a `main` routine that calls the program
+    main_by_default = False  # without `--main` / `--no-main`: whether it does
     comment_forbidden = ""  # characters a comment of this language must not contain
     # the keys of the cell's [targets.<name>] table this target reads: key -> compiler.cell.Field
     # (the cell loader checks them like every other key; read them with `self.setting(key, default)`)
@@ -126,7 +133,7 @@ class Emitter:
     # Data types, "zonedata"); a label asking for more is refused as a mistake, not clamped
     max_zone_m = 0.200
 
-    LOWERINGS = (stop_where_the_arc_switches, switch_the_arc, simulate_the_arc, comment_provenance)
+    LOWERINGS = (slow_the_first_move, stop_where_the_arc_switches, switch_the_arc, simulate_the_arc, comment_provenance)
 
     STEPS = {
         Move: "step_move",
@@ -148,15 +155,17 @@ class Emitter:
 
     @classmethod
     def emit(cls, planned: PlannedProgram, *, simulate: bool = False, name: str | None = None,
-             main: bool = False) -> dict[str, bytes]:
+             main: bool | None = None) -> dict[str, bytes]:
         refuse_unchecked(planned)
         return cls(planned, simulate=simulate, name=name, main=main).files()
 
     def __init__(self, planned: PlannedProgram, *, simulate: bool = False, name: str | None = None,
-                 main: bool = False) -> None:
+                 main: bool | None = None) -> None:
         refuse_unchecked(planned)
         self.planned = planned
         self.simulate = simulate
+        if main is None:
+            main = self.main_by_default
         self.main = main
         if main and not self.writes_main:
             raise OptionError(f"target {self.name} has no main routine to add (--main is for RAPID)",
@@ -383,6 +392,16 @@ class Emitter:
         label = motion.label
         return WeldValues(float(label.current_a), float(label.voltage_v),
                           None if label.wire_feed_m_min is None else float(label.wire_feed_m_min))
+
+    def joint_share(self, move: Move) -> float | None:
+        """The share of the joint speed limits a joint move is written at: the lowering's (the first
+        move), else the plan's `joint_speed_fraction`, else the cell's `joint_move_speed_ratio`."""
+        if move.joint_share is not None:
+            return move.joint_share
+        fraction = move.motion.joint_speed_fraction
+        if fraction is None:
+            fraction = self.cell.settings.joint_move_speed_ratio
+        return None if fraction is None else float(fraction)
 
     def burns_the_arc(self) -> bool:
         """Whether the arc burns anywhere in the program (were it not a simulation)."""

@@ -58,3 +58,10 @@ class OptionError(EmitError):
     language has no main routine. Bad input (exit status 2)."""
 
     exit_code = 2
+
+
+class SettingError(EmitError):
+    """A cell setting that this target cannot write a safe program without (a controller setting
+    the program cannot state, such as INFORM's linear-speed unit). Bad input (exit status 2)."""
+
+    exit_code = 2

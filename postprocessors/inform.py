@@ -19,7 +19,7 @@ from cad2robot.core.units import m_to_mm, rad_to_deg
 
 from . import text
 from .base import Emitter, Point
-from .errors import EmitError
+from .errors import EmitError, SettingError
 from .lowering import ArcChange, ArcOn, Move, MotionStep, Step
 
 # Sources of the format facts below (none of them is Yaskawa's own NX100 manual, which was not
@@ -63,8 +63,15 @@ VJ_RANGE = (0.01, 100.0)
 # ([targets.inform] speed_unit); the default mm/s is said in the job's first comment. Numbers per
 # mm/s, exact: 1 mm/s = 6 cm/min = 60 mm/min = 60 / 25.4 in/min.
 SPEED_UNITS = {"mm/s": 1.0, "cm/min": 6.0, "mm/min": 60.0, "in/min": 60.0 / 25.4}
-DEFAULT_SPEED_UNIT = "mm/s"
 V_MIN = 0.1  # the smallest V= with one decimal, in the job's unit
+# ///RCONF fields per controller generation: 6 on the NX100 (l, m, n, o, p, q), 24 on the DX100 (the
+# same six, the rest 0), from Yaskawa's data-transmission manuals (NX100: HW0481924 section 4.1; both
+# as REFERENCE.md section 9 gives them). The 8 of [RDK]'s quoted job belong to a controller it does not
+# name. DX200 and YRC1000 are not in the table: no manual of theirs was at hand, and a wrong count is
+# a job the controller refuses to load, so they are refused rather than guessed.
+RCONF_FIELDS = {"NX100": 6, "DX100": 24}
+# user-frame and tool numbers the NX100 takes: 0..23 (REFERENCE.md section 9, with HW0481924)
+NX100_FRAME_RANGE = (0, 23)
 
 def yaskawa_angles_deg(rotation: np.ndarray) -> np.ndarray:
     """Rx, Ry, Rz in degrees of a rotation, Yaskawa's convention: R = Rz(rz) @ Ry(ry) @ Rx(rx).
@@ -137,8 +144,9 @@ class InformEmitter(Emitter):
     settings_schema = {
         "pl_mm": Field("numbers", 0.001, 10000.0, size=8, increasing=True, default=DEFAULT_PL_MM, unit="mm",
                        doc="distances of the position levels PL=1..8 in mm, as set on the controller"),
-        "speed_unit": Field("string", choices=tuple(SPEED_UNITS), default=DEFAULT_SPEED_UNIT,
-                            doc="the controller's linear-speed unit for V= (a pendant setting); default mm/s"),
+        "speed_unit": Field("string", choices=tuple(SPEED_UNITS),
+                            doc="the controller's linear-speed unit for V= (a pendant setting); no default: a job "
+                                "with a V= is refused until the cell states it"),
         "job": Field("string", choices=("relative", "standard"), default="relative",
                      doc="relative: XYZ positions in the user frame (needs the relative-job option); standard: "
                          "every position in encoder pulses"),
@@ -147,8 +155,10 @@ class InformEmitter(Emitter):
                                     "the controller"),
         "zero_pulse": Field("numbers", -1e9, 1e9, size=6, unit="pulses",
                             doc="pulse count of each axis at 0 deg of the robot data's joint convention"),
-        "user_frame": Field("int", 0, 64, default=1, doc="the user-frame number that holds the work object"),
-        "tool_number": Field("int", 0, 64, default=1, doc="the tool number that holds the torch"),
+        "user_frame": Field("int", *NX100_FRAME_RANGE, default=1,
+                            doc="the user-frame number that holds the work object (NX100: 0..23)"),
+        "tool_number": Field("int", *NX100_FRAME_RANGE, default=1,
+                             doc="the tool number that holds the torch (NX100: 0..23)"),
     }
 
     LOWERINGS = Emitter.LOWERINGS + (separate_arcs,)
@@ -169,6 +179,13 @@ class InformEmitter(Emitter):
         return []
 
     def prepare(self):
+        if self.speed_unit is None and self.writes_a_tcp_speed():
+            # a unit guessed wrong welds 6 times too slow (burn-through) or moves 6 times too fast: the
+            # cell must say which the pendant is set to, the job cannot (REFERENCE.md section 8)
+            raise SettingError(
+                "cell: the INFORM job's V= speeds need the controller's linear-speed unit, and the cell states none",
+                hint='read the unit off the pendant (mm/s, cm/min, mm/min or in/min) and set [targets.inform] '
+                     'speed_unit = "mm/s" (or the unit shown) in the cell file')
         # one position variable per step, numbered from 0 in program order, as controller-written
         # and [RDK] jobs have them: touching up one step on the pendant moves no other step
         self.points = []
@@ -231,11 +248,17 @@ class InformEmitter(Emitter):
         if self.pulse_data is not None and any(k == 0 for k in self.pulse_data[0]):
             problems.append(EmitError("[targets.inform] pulses_per_deg has a 0: every axis has pulses",
                                       hint="read the values off the controller (docs/cell.md)"))
+        count = self.rconf_fields()
+        if count is None and any(values is not None for values in self.rconfs):
+            problems.append(EmitError(f"controller {self.robot.controller!r}: the number of ///RCONF fields of its "
+                                      "jobs is not known here (NX100: 6, DX100: 24)",
+                                      hint="write a standard job (every position in pulses): [targets.inform] "
+                                           'job = "standard" with the pulse data'))
         for point, values in zip(self.points, self.rconfs):
-            if values is None:
+            if values is None or count is None:
                 continue
-            if len(values) != 8 or any(v not in (0, 1) for v in values):
-                problems.append(EmitError(f"RCONF {values} of {point.name} is not 8 flags of 0 or 1",
+            if len(values) != count or any(v not in (0, 1) for v in values):
+                problems.append(EmitError(f"RCONF {values} of {point.name} is not {count} flags of 0 or 1",
                                           hint="report this bug"))
         try:
             source_date()
@@ -247,7 +270,7 @@ class InformEmitter(Emitter):
         motion, index = move.motion, move.index
         where = self.where(motion, index)
         if motion.kind in (MotionKind.JOINT, MotionKind.ABS_JOINT):
-            percent = self.vj_percent(motion)
+            percent = self.vj_percent(move)
             if percent is None:
                 return [EmitError(f"{where}: joint move without a joint speed share",
                                   hint="the planner must set Motion.joint_speed_fraction")]
@@ -294,10 +317,18 @@ class InformEmitter(Emitter):
     def tool_number(self) -> int:
         return int(self.setting("tool_number", self.settings_schema["tool_number"].default))
 
+    def rconf_fields(self) -> int | None:
+        """How many ///RCONF fields the robot's controller generation writes (`RCONF_FIELDS`), None if unknown."""
+        controller = str(getattr(self.robot, "controller", "")).upper()
+        return next((count for family, count in RCONF_FIELDS.items() if family in controller), None)
+
     def rconf(self, target: Target) -> tuple[int, ...]:
+        """The six flags l, m, n, o, p, q (compiler/confdata.py), then 0 up to the generation's field count."""
         from compiler.confdata import yaskawa_rconf
 
-        return tuple(int(v) for v in yaskawa_rconf(self.robot, np.asarray(target.q, dtype=float)))
+        flags = tuple(int(v) for v in yaskawa_rconf(self.robot, np.asarray(target.q, dtype=float)))[:6]
+        count = self.rconf_fields() or len(flags)
+        return flags + (0,) * (count - len(flags))
 
     def position(self, target: Target) -> str:
         xyz = m_to_mm(np.asarray(target.pose, dtype=float)[:3, 3])
@@ -317,18 +348,21 @@ class InformEmitter(Emitter):
                 level = n
         return max(level, 1) if weld else level
 
-    def vj_percent(self, motion: Motion) -> float | None:
-        fraction = motion.joint_speed_fraction
-        if fraction is None:
-            fraction = self.cell.settings.joint_move_speed_ratio
-        return None if fraction is None else 100.0 * float(fraction)
+    def vj_percent(self, move: Move) -> float | None:
+        share = self.joint_share(move)
+        return None if share is None else 100.0 * share
 
-    def vj(self, motion: Motion) -> str:
-        return text.fixed(min(max(self.vj_percent(motion), VJ_RANGE[0]), VJ_RANGE[1]), 2)
+    def vj(self, move: Move) -> str:
+        return text.fixed(min(max(self.vj_percent(move), VJ_RANGE[0]), VJ_RANGE[1]), 2)
 
     @property
-    def speed_unit(self) -> str:
-        return self.setting("speed_unit", DEFAULT_SPEED_UNIT)
+    def speed_unit(self) -> str | None:
+        return self.setting("speed_unit", None)
+
+    def writes_a_tcp_speed(self) -> bool:
+        """Whether the job has a V= (a linear or circular step): its unit must then be known."""
+        return any(isinstance(step, Move) and step.motion.kind in (MotionKind.LINEAR, MotionKind.CIRCULAR)
+                   for step in self.steps)
 
     def speed_value(self, speed_m_s: float) -> float:
         """A TCP speed in the job's V= unit (exact factor; printed with one decimal)."""
@@ -373,7 +407,7 @@ class InformEmitter(Emitter):
 
     def joint_motion(self, motion, move):
         (point,) = self.step_points[id(move)]
-        return [f"MOVJ {point} VJ={self.vj(motion)} PL={self.pl(move.zone_m)}"]
+        return [f"MOVJ {point} VJ={self.vj(move)} PL={self.pl(move.zone_m)}"]
 
     def linear_motion(self, motion, move):
         (point,) = self.step_points[id(move)]
@@ -452,7 +486,8 @@ class InformEmitter(Emitter):
             lines += ["///ATTR SC,RW"]
         lines += ["///GROUP1 RB1", "NOP"]
         # first: the unit every V= of this job is written in, which the controller must be set to
-        lines.append(f"'V= unit: {self.speed_unit} (check pendant)")
+        if self.speed_unit is not None:
+            lines.append(f"'V= unit: {self.speed_unit} (check pendant)")
         for line in self.header_comments():
             lines += self.comment_lines(line)
         lines += self.body()

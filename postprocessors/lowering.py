@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
-from compiler.program import Motion, Target
+from compiler.program import Motion, MotionKind, Target
 
 from .errors import EmitError
 
@@ -37,6 +37,9 @@ class Move(MotionStep):
 
     zone_m: float  # zone at its end as it is written (the lowerings make it fine where the arc switches)
     start: Target | None  # where the robot is when the motion begins: the target before it, None first
+    # the share of the joint speed limits a joint move is written at when it is not the plan's (the
+    # first move, `slow_the_first_move`); None: the motion's own `joint_speed_fraction`
+    joint_share: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,6 +102,33 @@ def planned_moves(motions: Sequence[Motion]) -> list[Step]:
 
 # Every lowering is `lowering(emitter, steps) -> new steps`: it reads the emitter (simulate, cell,
 # value conversions) and never changes it nor the list it is given.
+
+def slow_the_first_move(emitter: Emitter, steps: list[Step]) -> list[Step]:
+    """The first move at the cell's `first_move_speed_ratio` of the joint speed limits (at most the plan's share).
+
+    A program starts from wherever the robot stands: the move to the first point was never planned
+    nor checked for collision (its start is unknown), so it runs slowly enough for the operator to
+    stop it. It must be a joint move (the planner's first motion is the one to home); anything else
+    is refused, as the start of a linear move is as unknown as its path.
+    """
+    out = list(steps)
+    at = next((n for n, step in enumerate(steps) if isinstance(step, Move)), None)
+    if at is None:
+        return out
+    move = steps[at]
+    motion = move.motion
+    if motion.kind not in (MotionKind.ABS_JOINT, MotionKind.JOINT):
+        out[at:at] = [Unsupported(EmitError(f"{emitter.where(motion, move.index)}: the first move of a program "
+                                            "must be a joint move (from an unknown position)",
+                                            hint="the planner starts every program with the joint move to home"))]
+        return out
+    planned = motion.joint_speed_fraction
+    if planned is None:
+        planned = emitter.cell.settings.joint_move_speed_ratio
+    share = min(float(planned), float(emitter.cell.settings.first_move_speed_ratio))
+    out[at] = replace(move, joint_share=share)
+    return out
+
 
 def stop_where_the_arc_switches(emitter: Emitter, steps: list[Step]) -> list[Step]:
     """A fine zone at the end of every move after which the arc is lit or put out, and of the last.

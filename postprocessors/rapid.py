@@ -5,6 +5,7 @@ Formats from REFERENCE.md section 7 and ABB's "Technical reference manual - RAPI
 
 from __future__ import annotations
 
+import hashlib
 import re
 from dataclasses import dataclass, replace
 from enum import Enum
@@ -30,8 +31,20 @@ ALIAS AND BACKWARD CASE CONNECT CONST DEFAULT DIV DO ELSE ELSEIF ENDFOR ENDFUNC 
 ENDPROC ENDRECORD ENDTEST ENDTRAP ENDWHILE ERROR EXIT FALSE FOR FROM FUNC GOTO IF INOUT LOCAL
 MOD MODULE NOSTEPIN NOT NOVIEW OR PERS PROC RAISE READONLY RECORD RETRY RETURN STEP SYSMODULE
 TEST THEN TO TRAP TRUE TRYNEXT UNDO VAR VIEWONLY WHILE WITH XOR
-tool0 wobj0 load0 fine vmax main weld_on weld_off
+tool0 wobj0 load0 fine vmax main weld_on weld_off arc_lost arc_lost_int arc_stop_event ARCSTOP
 """.split())
+
+# Every name of a part module but its entry routine is LOCAL to the module (RAPID kernel, "Scope
+# rules": a local object is seen in its module only and hides a global one of the same name there),
+# so two part programs, their simulations and the cell's own modules load into one task side by side.
+LOCAL = "LOCAL "
+
+# The cell's arc-stop system module: the arc output off on every stop, as the event routine of the
+# STOP, QSTOP and RESET events (RAPID Overview / System parameters, topic Controller, type "Event
+# Routine"). One per task, the same for every program of the cell (it names only the arc output).
+ARC_STOP_MODULE = "ARCSTOP"
+ARC_STOP_ROUTINE = "arc_stop_event"
+ARC_STOP_EVENTS = ("STOP", "QSTOP", "RESET")
 
 # Predefined zonedata of the controller: zN with N mm TCP zone (RAPID Data types, "zonedata",
 # predefined data table). z0 is not used: a zero zone is `fine`.
@@ -88,10 +101,7 @@ def override_joint_speed(emitter: RapidEmitter, steps: list[Step]) -> list[Step]
             joint = isinstance(step, Move) and step.motion.kind in (MotionKind.JOINT, MotionKind.ABS_JOINT)
             wanted = 100.0
             if joint:
-                fraction = step.motion.joint_speed_fraction
-                if fraction is None:
-                    fraction = emitter.cell.settings.joint_move_speed_ratio
-                wanted = min(100.0, 100.0 * float(fraction))
+                wanted = min(100.0, 100.0 * emitter.joint_share(step))
             if abs(wanted - current) > 1e-9:
                 out.append(SpeedOverride(wanted))
                 current = wanted
@@ -344,44 +354,104 @@ class RapidEmitter(Emitter):
     # ---------------------------------------------------------------- arc, I/O flavour (the book's weld_on / weld_off)
 
     def arc_on(self, motion, values):
-        wire = 0.0 if values.wire_feed_m_min is None else values.wire_feed_m_min
+        wire = values.wire_feed()
         return [self.comment(f"arc on: {values.describe()}"),
                 f"{INDENT * 2}weld_on {text.trimmed(values.current_a, 1)}, {text.trimmed(values.voltage_v, 2)}, "
                 f"{text.trimmed(wire, 2)};"]
 
     def arc_change(self, motion, values):
+        # every output written at every change, the wire feed too (0: the power source's own value),
+        # so that no value of the run before is left standing
         arc = self.cell.arc
-        lines = [self.comment(f"weld values change: {values.describe()}"),
-                 f"{INDENT * 2}SetAO {arc.current_output}, "
-                 f"{text.trimmed(values.current_a, 1)};",
-                 f"{INDENT * 2}SetAO {arc.voltage_output}, "
-                 f"{text.trimmed(values.voltage_v, 2)};"]
-        if values.wire_feed_m_min is not None:
-            lines.append(f"{INDENT * 2}SetAO {arc.wire_feed_output}, "
-                         f"{text.trimmed(values.wire_feed_m_min, 2)};")
-        return lines
+        return [self.comment(f"weld values change: {values.describe()}"),
+                f"{INDENT * 2}SetAO {arc.current_output}, {text.trimmed(values.current_a, 1)};",
+                f"{INDENT * 2}SetAO {arc.voltage_output}, {text.trimmed(values.voltage_v, 2)};",
+                f"{INDENT * 2}SetAO {arc.wire_feed_output}, {text.trimmed(values.wire_feed(), 2)};"]
 
     def arc_off(self, motion):
         return [self.comment("arc off"), f"{INDENT * 2}weld_off;"]
 
+    @property
+    def supervises_the_arc(self) -> bool:
+        """An arc-established input is given: the arc start waits on it and its drop stops the weld."""
+        return self.cell.arc.arc_ok_input is not None
+
     def weld_procedures(self) -> list[str]:
+        """weld_on / weld_off and the arc supervision, all LOCAL to the module.
+
+        weld_on writes every output (a seam never welds with the values of the one before), lights
+        the arc, waits at most 2 s for the arc-established input (the time-out is an error: its
+        handler puts the arc out before the error goes on), then connects the drop of that input
+        to a TRAP that stops the robot and the arc. weld_off disconnects it first.
+        """
         arc = self.cell.arc
         i2, i1 = INDENT * 2, INDENT
-        lines = [
-            f"{i1}PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)",
-            self.comment("current in A, voltage in V, wire feed in m/min (0 = set on the power source)"),
-            f"{i2}SetAO {arc.current_output}, current_a;",
-            f"{i2}SetAO {arc.voltage_output}, voltage_v;",
-            f"{i2}IF wire_feed_m_min > 0 SetAO {arc.wire_feed_output}, "
-            f"wire_feed_m_min;",
-            f"{i2}SetDO {arc.arc_on_output}, 1;",
-        ]
-        if arc.arc_ok_input is not None:
-            lines.append(self.comment("stop with an error when the arc is not established within 2 s"))
-            lines.append(f"{i2}WaitDI {arc.arc_ok_input}, 1\\MaxTime:=2;")
-        lines += [f"{i1}ENDPROC", "", f"{i1}PROC weld_off()",
-                  f"{i2}SetDO {arc.arc_on_output}, 0;", f"{i1}ENDPROC"]
+        lines = [f"{i1}{LOCAL}PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)",
+                 self.comment("current in A, voltage in V, wire feed in m/min (0 = the power source's own value)"),
+                 f"{i2}SetAO {arc.current_output}, current_a;",
+                 f"{i2}SetAO {arc.voltage_output}, voltage_v;",
+                 f"{i2}SetAO {arc.wire_feed_output}, wire_feed_m_min;",
+                 f"{i2}SetDO {arc.arc_on_output}, 1;"]
+        if self.supervises_the_arc:
+            lines += [self.comment("stop with an error when the arc is not established within 2 s"),
+                      f"{i2}WaitDI {arc.arc_ok_input}, 1\\MaxTime:=2;",
+                      self.comment("from here on a drop of the arc-established input stops the weld"),
+                      f"{i2}IDelete arc_lost_int;",
+                      f"{i2}CONNECT arc_lost_int WITH arc_lost;",
+                      f"{i2}ISignalDI {arc.arc_ok_input}, 0, arc_lost_int;"]
+        lines += [f"{i1}ERROR",
+                  self.comment("the arc goes out before the error stops the program"),
+                  f"{i2}SetDO {arc.arc_on_output}, 0;",
+                  f"{i2}RAISE;",
+                  f"{i1}ENDPROC", "",
+                  f"{i1}{LOCAL}PROC weld_off()"]
+        if self.supervises_the_arc:
+            lines.append(f"{i2}IDelete arc_lost_int;")
+        lines += [f"{i2}SetDO {arc.arc_on_output}, 0;", f"{i1}ENDPROC"]
+        if self.supervises_the_arc:
+            lines += ["", f"{i1}{LOCAL}TRAP arc_lost",
+                      self.comment("the arc was lost during a weld: robot and arc stop, the program ends"),
+                      f"{i2}StopMove;",
+                      f"{i2}SetDO {arc.arc_on_output}, 0;",
+                      f"{i2}IDelete arc_lost_int;",
+                      f"{i2}TPWrite \"cad2robot: arc lost during a weld, program ended\";",
+                      f"{i2}EXIT;",
+                      f"{i1}ENDTRAP"]
         return lines
+
+    def arc_stop_module(self) -> bytes:
+        """The cell's arc-stop system module (ARC_STOP_MODULE.sys): the event routine that puts the
+        arc output out, to be installed once per task for the STOP, QSTOP and RESET events.
+
+        Its bytes depend on the cell's arc output alone, so every program of the cell writes the same
+        file; its id is of those bytes, so a module of another cell in the same folder is not replaced.
+        """
+        arc = self.cell.arc
+        i2, i1 = INDENT * 2, INDENT
+        body = [f"{i1}! the arc output {arc.arc_on_output} off on every stop: install this module once in the task",
+                f"{i1}! and make {ARC_STOP_ROUTINE} the event routine of the events "
+                f"{', '.join(ARC_STOP_EVENTS)}",
+                f"{i1}! (system parameters, topic Controller, type Event Routine); the part programs",
+                f"{i1}! of cad2robot reset the arc themselves only on an execution error",
+                "",
+                f"{i1}PROC {ARC_STOP_ROUTINE}()",
+                f"{i2}SetDO {arc.arc_on_output}, 0;",
+                f"{i1}ENDPROC"]
+        ident = hashlib.sha1("\n".join(body).encode("latin-1")).hexdigest()[:8]
+        lines = ([ "%%%", "  VERSION:1", "  LANGUAGE:ENGLISH", "%%%", ""] if self.s4c else [])
+        lines += [f"MODULE {ARC_STOP_MODULE}(SYSMODULE)", f"{i1}! cad2robot id {ident}"] + body + ["ENDMODULE"]
+        return self.encode(lines)
+
+    @property
+    def io_arc(self) -> bool:
+        """The I/O flavour lights the arc in this program (not a simulation, not Arcware)."""
+        return self.flavour == "io" and not self.simulate and self.burns_the_arc()
+
+    def files(self) -> dict[str, bytes]:
+        files = super().files()
+        if self.io_arc:
+            files[ARC_STOP_MODULE + ".sys"] = self.arc_stop_module()
+        return files
 
     # ---------------------------------------------------------------- arc, Arcware flavour
 
@@ -425,7 +495,7 @@ class RapidEmitter(Emitter):
                                    "process configuration before the first weld; wire feed as labelled, m/min"),
                  self.decl_comment("seam: 0.5 s purge and preflow, ignition with the first weld values, "
                                    "no heat/fill/burnback phase, 0.5 s postflow"),
-                 f"{INDENT}PERS seamdata {self.seam_name}:=[0.5,0.5,{self.arcdata(first)},0,0,0,0,0,{zero_arc},0,0,"
+                 f"{INDENT}{LOCAL}PERS seamdata {self.seam_name}:=[0.5,0.5,{self.arcdata(first)},0,0,0,0,0,{zero_arc},0,0,"
                  f"{zero_arc},0,0,{zero_arc},0.5];"]
         speeds = {}
         for motion in self.motions:
@@ -433,7 +503,7 @@ class RapidEmitter(Emitter):
                 speeds.setdefault(self.weld_values(motion), motion.speed_m_s)
         for values, name in self.welds.items():
             lines.append(self.decl_comment(f"{name}: {values.describe()}"))
-            lines.append(f"{INDENT}PERS welddata {name}:=[{text.trimmed(m_to_mm(speeds[values]), 1)},0,"
+            lines.append(f"{INDENT}{LOCAL}PERS welddata {name}:=[{text.trimmed(m_to_mm(speeds[values]), 1)},0,"
                          f"{self.arcdata(values)},{zero_arc}];")
         return lines
 
@@ -445,29 +515,32 @@ class RapidEmitter(Emitter):
         wobj_pose = self.pose_text(self.cell.wobj)
         lines = [
             self.decl_comment(f"torch {tool.name}: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm"),
-            f"{INDENT}PERS tooldata {self.tool_name}:=[TRUE,{self.pose_text(tool.tcp)},"
+            f"{INDENT}{LOCAL}PERS tooldata {self.tool_name}:=[TRUE,{self.pose_text(tool.tcp)},"
             f"[{text.fixed(max(tool.mass_kg, 0.001), 3)},[{cog}],[1,0,0,0],0,0,0]];",
             self.decl_comment("work object: the drawing origin in the robot base frame, mm"),
-            f"{INDENT}PERS wobjdata {self.wobj_name}:=[FALSE,TRUE,\"\",{wobj_pose},[[0,0,0],[1,0,0,0]]];",
+            f"{INDENT}{LOCAL}PERS wobjdata {self.wobj_name}:=[FALSE,TRUE,\"\",{wobj_pose},[[0,0,0],[1,0,0,0]]];",
         ]
         cartesian = iter(self.robtargets([point.target for point in self.points if not point.joint]))
         for point in self.points:
             if point.joint:
-                lines.append(f"{INDENT}CONST jointtarget {point.name}:={self.jointtarget(point.target)};")
+                lines.append(f"{INDENT}{LOCAL}CONST jointtarget {point.name}:={self.jointtarget(point.target)};")
             else:
-                lines.append(f"{INDENT}CONST robtarget {point.name}:={next(cartesian)};")
+                lines.append(f"{INDENT}{LOCAL}CONST robtarget {point.name}:={next(cartesian)};")
         for key, name in self.speeds.items():
             # v_ori 500 deg/s, v_leax 5000 mm/s, v_reax 1000 deg/s: the values of the predefined speeddata
             # (RAPID Data types, "speeddata"; the [v,500,5000,1000] pattern of RoboDK's ABB post and user modules)
-            lines.append(f"{INDENT}CONST speeddata {name}:=[{key},500,5000,1000];")
+            lines.append(f"{INDENT}{LOCAL}CONST speeddata {name}:=[{key},500,5000,1000];")
         for key, name in self.zones.items():
             zone = float(key)
             # same proportions as the predefined zN: pzone_ori = pzone_eax = 1.5 N, zone_ori = 0.15 N deg
             ori = text.trimmed(1.5 * zone, 3)
             deg = text.trimmed(0.15 * zone, 4)
-            lines.append(f"{INDENT}CONST zonedata {name}:=[FALSE,{key},{ori},{ori},{deg},{ori},{deg}];")
+            lines.append(f"{INDENT}{LOCAL}CONST zonedata {name}:=[FALSE,{key},{ori},{ori},{deg},{ori},{deg}];")
         if self.flavour == "arcware" and not self.simulate:
             lines += self.arcware_data()
+        if self.io_arc and self.supervises_the_arc:
+            lines.append(self.decl_comment("the interrupt of the arc-established input's drop during a weld"))
+            lines.append(f"{INDENT}{LOCAL}VAR intnum arc_lost_int;")
         return lines
 
     def render(self) -> list[str]:
@@ -483,7 +556,7 @@ class RapidEmitter(Emitter):
         title = ("SIMULATION, arc off: " if self.simulate else "cad2robot: ") + self.planned.name
         lines.append(f"{INDENT * 2}TPWrite {text.rapid_string(title)};")
         lines += [f"{INDENT * 2}ConfJ \\On;", f"{INDENT * 2}ConfL \\On;"]
-        io_arc = self.flavour == "io" and not self.simulate and self.burns_the_arc()
+        io_arc = self.io_arc
         if io_arc:
             # a run stopped with the arc on (fault, stop, PP moved) must not start with it still on
             lines += [self.comment("arc output off before the first motion"), f"{INDENT * 2}weld_off;"]
@@ -519,5 +592,10 @@ class RapidS4CEmitter(RapidEmitter):
     description = "ABB S4C+ RAPID"
     file_suffix = ".prg"
     max_identifier = 16
-    name_rules = text.NameRules(16 - len("MOD_"), reserved=RESERVED, what="S4C+ RAPID program name")
+    # the program's name is its file's: at most 8 characters, so that `<name>.prg` is a DOS 8.3 name
+    # that the S4C+ floppy drive (a DOS disk) holds as it is; the simulation's ends in _S, as INFORM's
+    name_rules = text.NameRules(8, reserved=RESERVED, simulate_suffix="_S", what="S4C+ RAPID program name")
+    # opening a .prg on the S4C+ replaces the whole program of the task, its main too: the program
+    # brings its own main unless --no-main says the task keeps one
+    main_by_default = True
     s4c = True

@@ -31,8 +31,9 @@ READERS = {"rapid": readback.read_rapid, "rapid-s4c": readback.read_rapid, "arla
 
 
 def emit(planned: PlannedProgram, target: str, simulate: bool = False) -> bytes:
+    """The program file (the first); besides it only RAPID's arc-stop system module of the cell."""
     files = registry.get_target(target).emit(planned, simulate=simulate)
-    assert len(files) == 1
+    assert set(list(files)[1:]) <= {"ARCSTOP.sys"}, files.keys()
     return next(iter(files.values()))
 
 
@@ -52,6 +53,10 @@ def rapid_errors(data: bytes, s4c: bool = False) -> list[str]:
         header = "%%%\n  VERSION:1\n  LANGUAGE:ENGLISH\n%%%\n\n"
         assert text.startswith(header)
         text = text[len(header):]  # the S4C+ file header is not RAPID: rapidchecker reads the module
+    # rapidchecker's grammar takes LOCAL / TASK before data only; RAPID takes LOCAL before a routine
+    # too (RAPID kernel, "Routine declarations"): the word is dropped for the parser, the routine kept
+    # at its column (tests/test_post_safety.py checks that every routine but the entry is LOCAL)
+    text = re.sub(r"(?m)^(\s*)LOCAL (PROC|FUNC|TRAP)\b", r"\1\2", text)
     return errors + [str(e) for e in rc_check.check_format(_without_comments(text))] + \
         [str(e) for e in whitespace_checks.check_whitespace(text)]
 
@@ -290,14 +295,14 @@ def test_rapid_s4c_header_and_short_identifiers():
     text = data.decode("latin-1")
     assert text.startswith("%%%\n  VERSION:1\n  LANGUAGE:ENGLISH\n%%%\n")
     module = text.split("MODULE ", 1)[1].split("\n", 1)[0]
-    # MOD_ + 9 characters of the name + a 3-character tag of the whole name: 16 characters
-    assert re.fullmatch(r"MOD_a_really_[0-9a-z]{3}", module) and len(module) == 16
+    # MOD_ + 5 characters of the name + a 3-character tag of the whole name: an 8.3 file name
+    assert re.fullmatch(r"MOD_a_rea[0-9a-z]{3}", module) and len(module) == 12
     program = module[len("MOD_"):]
     assert f"  PROC {program}()\n" in text
     files = registry.get_target("rapid-s4c").emit(planned)
-    assert list(files) == [f"{program}.prg"]
+    assert list(files) == [f"{program}.prg", "ARCSTOP.sys"]
     long_ids = registry.get_target("rapid").emit(planned)
-    (irc5,) = long_ids
+    irc5 = next(iter(long_ids))
     assert re.fullmatch(r"a_really_long_program_nam[0-9a-z]{3}\.mod", irc5)  # 28 + MOD_: 32 characters
 
 
@@ -359,7 +364,7 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
     assert lines[-2:] == ["END", ""]
     instructions = [l for l in lines if l and l.split()[0] in ("MOVJ", "MOVL", "MOVC", "ARCON", "ARCSET", "ARCOF")]
     assert instructions == [
-        "MOVJ C00000 VJ=50.00 PL=0",
+        "MOVJ C00000 VJ=10.00 PL=0",  # the first move: [motion] first_move_speed_ratio 0.1 (below the plan's 50 %)
         "MOVJ C00001 VJ=50.00 PL=1",  # 20 mm zone: PL1 (12.5 mm) is the widest not wider
         "MOVL C00002 V=100.0 PL=0",
         "ARCON AC=150 AV=21.3",
@@ -521,7 +526,8 @@ def test_arla_checker_rejects_broken_programs(programs, broken, message):
     (lambda t: t.replace("VJ=50.00", "VJ=50"), "unknown instruction"),
     (lambda t: t.replace("///ATTR SC,RW,RJ", "///ATTR SC,RW"), "expected ///ATTR SC,RW,RJ"),
     (lambda t: t.replace("////FRAME USER 1", "////FRAME USER 2"), "expected ////FRAME USER 1"),
-    (lambda t: t.replace("///RCONF 0,0,0,0,0,0,0,0", "///RCONF 0,0,0,0,0,0,0,-1"), "not a //POS line"),
+    (lambda t: t.replace("///RCONF 0,0,0,0,0,0", "///RCONF 0,0,0,0,0,-1"), "not a //POS line"),
+    (lambda t: t.replace("///RCONF 0,0,0,0,0,0", "///RCONF 0,0,0,0,0,0,0,0"), "not a //POS line"),  # 8: not an NX100's
 ])
 def test_jbi_checker_rejects_broken_jobs(programs, broken, message):
     text = emit(programs["hp6"], "inform").decode("ascii")
@@ -786,10 +792,13 @@ def test_broken_motions_are_all_reported_and_nothing_else_is_tried(programs):
 def test_arcware_refuses_a_program_that_starts_with_the_arc_on():
     planned = fx.with_wire_feed(fx.make_program("irb1400", arc_flavour="arcware"))
     planned = dataclasses.replace(planned, motions=planned.motions[3:])
-    with pytest.raises(EmitError, match=r"^motion 1 \(weld linear\).*: the program starts with the arc on") as caught:
+    with pytest.raises(EmitError) as caught:
         emit(planned, "rapid")
-    assert len(caught.value.problems) == 1
-    assert emit(planned, "rapid", simulate=True)  # plain moves: the simulation can start on the seam
+    assert [p.split(": ", 1)[1].split(" (")[0] for p in caught.value.problems] == [
+        "the first move of a program must be a joint move", "the program starts with the arc on"]
+    # the simulation, too, cannot start with a linear move from wherever the robot stands
+    with pytest.raises(EmitError, match=r"^motion 1 \(weld linear\).*: the first move of a program must be a joint"):
+        emit(planned, "rapid", simulate=True)
 
 
 def test_one_error_for_many_problems_keeps_a_readable_message():

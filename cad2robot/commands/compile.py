@@ -22,8 +22,11 @@ def add_arguments(parser) -> None:
     parser.add_argument("--name", metavar="NAME",
                         help="program name: module, routine and file (default: from the drawing, cut to the "
                              "target's rules and kept apart by a short tag)")
-    parser.add_argument("--main", action="store_true",
-                        help="RAPID: also write a PROC main that calls the program (for a task without one)")
+    parser.add_argument("--main", action="store_const", const=True, default=None,
+                        help="RAPID: also write a PROC main that calls the program (for a task without one; "
+                             "the default of rapid-s4c, whose .prg replaces the whole program when opened)")
+    parser.add_argument("--no-main", dest="main", action="store_const", const=False,
+                        help="RAPID: write no PROC main, not even for rapid-s4c")
     parser.add_argument("--report", metavar="R.json", help="also write the plan report (as `check --report`)")
     parser.add_argument("--trajectory", metavar="T.csv", help="also write the sampled joint trajectory")
     parser.add_argument("--preview", metavar="OUT.html", help="also write the browser preview page")

@@ -15,7 +15,7 @@ POSITION = re.compile(rf"C(\d{{5}})=({NUM}),({NUM}),({NUM}),({NUM}),({NUM}),({NU
 PULSES = re.compile(r"C(\d{5})=(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+),(-?\d+)\Z")  # encoder pulses, whole
 NAME = re.compile(r"//NAME ([A-Z][A-Z0-9_]{0,7})\Z")
 NPOS = re.compile(r"///NPOS (\d+),(\d+),(\d+),(\d+),(\d+),(\d+)\Z")
-RCONF = re.compile(r"///RCONF ([01](?:,[01]){7})\Z")  # NX100: 8 fields, never negative
+RCONF = re.compile(r"///RCONF ([01](?:,[01]){5})\Z")  # NX100: 6 fields (HW0481924 section 4.1), never negative
 DATE = re.compile(r"///DATE (\d{4})/(\d{2})/(\d{2}) (\d{2}):(\d{2})\Z")
 PL = r"(?: PL=([0-8]))?"
 MOVJ = re.compile(rf"MOVJ C(\d{{5}}) VJ=(\d{{1,3}}\.\d{{2}}){PL}\Z")
