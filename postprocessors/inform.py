@@ -320,6 +320,8 @@ class InformEmitter(Emitter):
     def rconf_fields(self) -> int | None:
         """How many ///RCONF fields the robot's controller generation writes (`RCONF_FIELDS`), None if unknown."""
         controller = str(getattr(self.robot, "controller", "")).upper()
+        if not any(name in controller for name in ("NX", "DX", "YRC", "FS1", "XRC", "MRC")):
+            controller = self.controllers[0]  # --force-target on another maker's arm: the target's own form
         return next((count for family, count in RCONF_FIELDS.items() if family in controller), None)
 
     def rconf(self, target: Target) -> tuple[int, ...]:

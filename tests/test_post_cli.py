@@ -42,10 +42,12 @@ def run(*args) -> int:
 def test_target_defaults_to_the_robot_language(fake_plan, tmp_path, capsys):
     # the IRB 1400 runs on an S4C+: RAPID in its `.prg` form with the %%% header
     for robot, name in [("irb1500", "BOOK_WELD.arl"), ("hp6", fx.file_name("inform")), ("irb140", "book_weld.mod"),
-                        ("irb1400", "book_weld.prg")]:
+                        ("irb1400", fx.file_name("rapid-s4c"))]:
         out = tmp_path / robot
         assert run("--robot", robot, "-o", str(out)) == 0
-        assert [p.name for p in out.iterdir()] == [name]
+        # besides the program, the RAPID I/O flavour writes the cell's arc-stop system module
+        extra = ["ARCSTOP.sys"] if name.endswith((".mod", ".prg")) else []
+        assert sorted(p.name for p in out.iterdir()) == sorted([name] + extra)
         assert f"wrote {out / name}" in capsys.readouterr().out
 
 
@@ -57,7 +59,7 @@ def test_a_target_for_another_controller_needs_force(fake_plan, tmp_path, capsys
     assert run("--robot", "irb1400", "--target", "inform", "--force-target", "-o", str(tmp_path)) == 0
     assert [p.name for p in tmp_path.iterdir()] == [fx.file_name("inform")]
     assert run("--robot", "irb1400", "--target", "rapid", "-o", str(tmp_path / "irc5")) == 0  # same language
-    assert [p.name for p in (tmp_path / "irc5").iterdir()] == ["book_weld.mod"]
+    assert sorted(p.name for p in (tmp_path / "irc5").iterdir()) == ["ARCSTOP.sys", "book_weld.mod"]
 
 
 def test_unknown_target_lists_the_installed_ones(fake_plan, tmp_path, capsys):

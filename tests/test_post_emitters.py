@@ -377,7 +377,7 @@ def test_jbi_layout_speeds_and_levels(programs, monkeypatch):
     ]
     # RCONF is written again where the configuration changes (axis 4 beyond 90 deg: no flip)
     rconf = [l for l in lines if l.startswith("///RCONF")]
-    assert rconf == ["///RCONF 0,0,0,0,0,0,0,0", "///RCONF 1,0,0,0,0,0,0,0", "///RCONF 0,0,0,0,0,0,0,0"]
+    assert rconf == ["///RCONF 0,0,0,0,0,0", "///RCONF 1,0,0,0,0,0", "///RCONF 0,0,0,0,0,0"]  # the NX100 writes 6 fields
     assert all(len(l) <= 33 for l in lines if l.startswith("'"))
 
 

@@ -28,7 +28,8 @@ def fixed_date(monkeypatch):
 
 def job(planned, **settings) -> bytes:
     if settings:
-        cell = dataclasses.replace(planned.cell, targets={"inform": settings})
+        # the unit the fixtures' cell states, unless the test gives another
+        cell = dataclasses.replace(planned.cell, targets={"inform": {"speed_unit": "mm/s", **settings}})
         planned = dataclasses.replace(planned, cell=cell)
     (data,) = registry.get_target("inform").emit(planned).values()
     assert jbi_check.check(data) == []
@@ -67,10 +68,24 @@ def test_every_v_is_written_in_the_cells_unit_and_the_job_says_which(unit, per_m
         assert "MOVL C00003 V=60.0 PL=0" in lines  # the book's 10 mm/s weld: 60 cm/min, as RoboDK writes it
 
 
-def test_the_default_unit_is_mm_s_and_said_in_the_first_comment():
-    data = job(fx.make_program("hp6"))
-    assert jbi_check.parse(data)[0].speed_unit == "mm/s"
-    assert b"MOVL C00003 V=10.0 PL=0" in data
+def test_a_job_with_a_v_and_no_unit_in_the_cell_is_refused_with_the_advice(tmp_path, capsys):
+    from compiler.cell import default_cell_path
+    from cad2robot import cli
+    from postprocessors.errors import SettingError
+
+    planned = fx.make_program("hp6")
+    planned = dataclasses.replace(planned, cell=dataclasses.replace(planned.cell, targets={}))
+    with pytest.raises(SettingError, match=r"linear-speed unit.*speed_unit = \"mm/s\"") as caught:
+        registry.get_target("inform").emit(planned)
+    assert caught.value.exit_code == 2
+    # the shipped cell states it, with the pendant to check; without it the CLI refuses, exit 2, nothing written
+    shipped = default_cell_path("hp6").read_text()
+    assert '[targets.inform]\n' in shipped and 'speed_unit = "mm/s"' in shipped and "PENDANT" in shipped
+    path = tmp_path / "cell.toml"
+    path.write_text(shipped.replace('speed_unit = "mm/s"\n', ""))
+    sample = str(fx.__file__).rsplit("/", 2)[0] + "/samples/book_linear_weld.dxf"
+    assert cli.main(["compile", sample, "--robot", "hp6", "--cell", str(path), "-o", str(tmp_path / "out")]) == 2
+    assert "speed_unit" in capsys.readouterr().err and not (tmp_path / "out").exists()
 
 
 def test_a_speed_below_one_step_of_the_unit_is_refused_in_that_unit():
@@ -87,7 +102,7 @@ def test_the_loader_refuses_a_unit_it_does_not_know(tmp_path):
     from compiler.cell import default_cell_path
 
     path = tmp_path / "cell.toml"
-    path.write_text(default_cell_path("hp6").read_text() + '\n[targets.inform]\nspeed_unit = "m/s"\n')
+    path.write_text(default_cell_path("hp6").read_text().replace('speed_unit = "mm/s"', 'speed_unit = "m/s"'))
     with pytest.raises(CellError, match=r"targets\.inform\.speed_unit.*'m/s' is not one of 'mm/s', 'cm/min'"):
         cad2robot.load_cell("hp6", path)
 
@@ -123,7 +138,7 @@ def test_a_weld_with_a_zone_never_stops_with_the_arc_on(monkeypatch):
         else:
             assert move.zone != "PL=0", (n, motion.zone_m)
     # the same seam in RAPID flies by with the label's zone: z1 on the same steps
-    (rapid,) = registry.get_target("rapid").emit(planned_sample("spline_seam", "irb140", monkeypatch)).values()
+    rapid = next(iter(registry.get_target("rapid").emit(planned_sample("spline_seam", "irb140", monkeypatch)).values()))
     _, rapid_moves, _ = readback.read_rapid(rapid)
     assert [m.zone for m in rapid_moves if m.lit][:-1] == ["z1"] * (len(welds) - 1)
 
@@ -140,7 +155,7 @@ def test_a_five_mm_zone_where_the_weld_values_change_keeps_the_arc_moving():
     assert [line for line in lines if line.startswith("MOVC")] == [
         "MOVC C00004 V=8.0 PL=1", "MOVC C00005 V=8.0 PL=1", "MOVC C00006 V=8.0 PL=0"]
     # an air move with the same 5 mm zone still stops (narrower than PL1's 12.5 mm)
-    assert "MOVJ C00000 VJ=50.00 PL=0" in lines
+    assert "MOVJ C00008 VJ=50.00 PL=0" in lines
 
 
 def test_the_cells_pl_table_sets_the_weld_levels():
@@ -307,7 +322,7 @@ def test_the_job_kind_and_pulse_data_are_checked_by_the_loader(tmp_path):
     for extra, what in [('job = "pulse"', "'pulse' is not one of 'relative', 'standard'"),
                         ("pulses_per_deg = [1, 2, 3]", "a list of 6 numbers")]:
         path = tmp_path / "cell.toml"
-        path.write_text(default_cell_path("hp6").read_text() + f"\n[targets.inform]\n{extra}\n")
+        path.write_text(default_cell_path("hp6").read_text().replace("[targets.inform]\n", f"[targets.inform]\n{extra}\n"))
         with pytest.raises(CellError, match=re.escape(what)):
             cad2robot.load_cell("hp6", path)
 
@@ -320,11 +335,11 @@ def test_the_cli_writes_a_standard_job_of_a_planned_sample_or_refuses_it(tmp_pat
     sample = str(fx.__file__).rsplit("/", 2)[0] + "/samples/book_linear_weld.dxf"
     path = tmp_path / "cell.toml"
     base = default_cell_path("hp6").read_text()
-    path.write_text(base + '\n[targets.inform]\njob = "standard"\n')
+    path.write_text(base.replace("[targets.inform]\n", '[targets.inform]\njob = "standard"\n'))
     assert cli.main(["compile", sample, "--robot", "hp6", "--cell", str(path), "-o", str(tmp_path / "a")]) == 4
     assert "pulses_per_deg" in capsys.readouterr().err and not (tmp_path / "a").exists()
-    path.write_text(base + f'\n[targets.inform]\njob = "standard"\npulses_per_deg = {list(PPD)}\n'
-                           f'zero_pulse = {list(ZERO)}\n')
+    path.write_text(base.replace("[targets.inform]\n", f'[targets.inform]\njob = "standard"\npulses_per_deg = '
+                                                        f'{list(PPD)}\nzero_pulse = {list(ZERO)}\n'))
     assert cli.main(["compile", sample, "--robot", "hp6", "--cell", str(path), "-o", str(tmp_path / "b")]) == 0
     (written,) = (tmp_path / "b").iterdir()
     parsed, errors = jbi_check.parse(written.read_bytes())

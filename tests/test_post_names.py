@@ -47,7 +47,8 @@ def program_name(target: str, data: bytes) -> str:
     if target.startswith("rapid"):
         module = re.search(r"^MODULE MOD_(\w+)$", text, re.M).group(1)
         assert re.search(rf"^  PROC {module}\(\)$", text, re.M)  # the procedure carries the program's name
-        assert not re.search(r"^  PROC main\(\)$", text, re.M)
+        # the S4C+ .prg brings its own main (opening it replaces the task's program); the IRC5 module not
+        assert bool(re.search(r"^  PROC main\(\)$", text, re.M)) == (target == "rapid-s4c")
         return module
     if target == "arla":
         return re.search(r"^program (\w+);$", text, re.M).group(1)
@@ -57,7 +58,7 @@ def program_name(target: str, data: bytes) -> str:
 def emit(target: str, wanted: str, **options) -> tuple[str, bytes]:
     robot, _ = RULES[target]
     planned = fx.make_program(robot, name=wanted, source_file=f"drawings/{wanted}.dxf")
-    (name, data), = registry.get_target(target).emit(planned, **options).items()
+    name, data = next(iter(registry.get_target(target).emit(planned, **options).items()))  # the program, first
     return name, data
 
 
@@ -88,7 +89,9 @@ def test_names_that_meet_after_the_cut_are_told_apart_by_a_tag_of_the_whole_name
     assert emit("arla", "bracket_left_side_A")[0] == "BRACKET_LEFT_" + tag("bracket_left_side_A").upper() + ".arl"
     # a name that fits is left as it is
     assert emit("rapid", "frame_rev1")[0] == "frame_rev1.mod"
-    assert emit("rapid-s4c", "frame_rev1")[0] == "frame_rev1.prg"
+    # the S4C+ keeps 8 (a DOS 8.3 file name): frame + the tag
+    assert emit("rapid-s4c", "frame_rev1")[0] == "frame" + tag("frame_rev1") + ".prg"
+    assert emit("rapid-s4c", "frame_r")[0] == "frame_r.prg"
 
 
 def test_the_simulation_has_its_own_name_and_file():
@@ -168,7 +171,8 @@ def test_two_drawings_whose_names_meet_after_the_cut_make_two_programs_in_one_fo
     out = tmp_path / "out"
     assert cli.main(["compile", first, "--robot", robot, "-o", str(out)]) == 0
     assert cli.main(["compile", second, "--robot", robot, "-o", str(out)]) == 0
-    files = sorted(out.iterdir())
+    # the two programs (and RAPID's one arc-stop module of the cell, the same for both)
+    files = sorted(p for p in out.iterdir() if p.name != "ARCSTOP.sys")
     assert len(files) == 2
     texts = [f.read_bytes() for f in files]
     for stem in stems:  # each program says which drawing it is
@@ -200,7 +204,7 @@ def test_the_simulation_and_the_real_program_share_a_folder(plan_as_drawn, tmp_p
     out = tmp_path / "out"
     assert cli.main(["compile", drawing, "--robot", "irb140", "-o", str(out)]) == 0
     assert cli.main(["compile", drawing, "--robot", "irb140", "-o", str(out), "--simulate"]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["frame_rev1.mod", "frame_rev1_SIM.mod"]
+    assert sorted(p.name for p in out.iterdir()) == ["ARCSTOP.sys", "frame_rev1.mod", "frame_rev1_SIM.mod"]
     assert b"MODULE MOD_frame_rev1_SIM\n" in (out / "frame_rev1_SIM.mod").read_bytes()
 
 

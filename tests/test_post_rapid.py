@@ -36,12 +36,13 @@ def test_the_io_arc_is_reset_first_and_put_out_by_the_error_handler(target):
     # the handler is the end of the procedure: arc off, then the error goes on as it came
     assert body[-3:] == ["ERROR", "weld_off;", "RAISE;"]
     assert body.count("ERROR") == 1 and max(moves) < body.index("ERROR")
-    # weld_off is what switches the arc output the cell names to 0
-    assert procedure(text, "weld_off") == ["SetDO doArcOn, 0;"]
-    # the time-out of the arc-established wait raises an error inside weld_on: it has no handler of
-    # its own, so the error reaches the handler above
-    assert "ERROR" not in procedure(text, "weld_on")
-    assert any(s.startswith("WaitDI diArcEst, 1\\MaxTime:=") for s in procedure(text, "weld_on"))
+    # weld_off disconnects the arc supervision, then switches the arc output the cell names to 0
+    assert procedure(text, "weld_off") == ["IDelete arc_lost_int;", "SetDO doArcOn, 0;"]
+    # the time-out of the arc-established wait raises an error inside weld_on: its own handler puts
+    # the arc out and passes the error on to the handler above
+    weld_on = procedure(text, "weld_on")
+    assert any(s.startswith("WaitDI diArcEst, 1\\MaxTime:=") for s in weld_on)
+    assert weld_on[-3:] == ["ERROR", "SetDO doArcOn, 0;", "RAISE;"]
 
 
 def test_rapidchecker_refuses_a_broken_handler():
@@ -93,8 +94,9 @@ def test_joint_moves_run_at_the_planned_share_and_welds_at_their_own_speed(flavo
     assert rapid_errors(data) == []
     moves, last = overrides_at_each_move(data.decode("latin-1"))
     assert len(moves) >= len(planned.motions)
-    for instruction, override in moves:
-        expected = 50.0 if instruction in ("MoveAbsJ", "MoveJ") else 100.0
+    for n, (instruction, override) in enumerate(moves):
+        # the first move, from wherever the robot stands, at [motion] first_move_speed_ratio (0.1)
+        expected = 10.0 if n == 0 else 50.0 if instruction in ("MoveAbsJ", "MoveJ") else 100.0
         assert override == expected, (instruction, override)
     assert last == 100.0  # a program that follows runs at its own speeds
 
@@ -106,7 +108,8 @@ def test_the_cells_ratio_is_the_share_when_a_move_has_none():
     cell = dataclasses.replace(planned.cell, settings=settings)
     data = emit(dataclasses.replace(planned, motions=motions, cell=cell), "rapid")
     moves, _ = overrides_at_each_move(data.decode("latin-1"))
-    assert {o for i, o in moves if i in ("MoveAbsJ", "MoveJ")} == {25.0}
+    assert moves[0] == ("MoveAbsJ", 10.0)  # the first move at first_move_speed_ratio, below 25 %
+    assert {o for i, o in moves[1:] if i in ("MoveAbsJ", "MoveJ")} == {25.0}
     assert {o for i, o in moves if i in ("MoveL", "MoveC")} == {100.0}
     assert "VelSet 25, 5000;" in data.decode("latin-1")
 
@@ -115,7 +118,9 @@ def test_at_the_full_share_no_override_is_written():
     planned = fx.make_program("irb140")
     motions = tuple(dataclasses.replace(m, joint_speed_fraction=1.0 if m.joint_speed_fraction else None)
                     for m in planned.motions)
-    assert b"VelSet" not in emit(dataclasses.replace(planned, motions=motions), "rapid")
+    settings = dataclasses.replace(planned.cell.settings, first_move_speed_ratio=1.0)
+    cell = dataclasses.replace(planned.cell, settings=settings)
+    assert b"VelSet" not in emit(dataclasses.replace(planned, motions=motions, cell=cell), "rapid")
 
 
 # ------------------------------------------------------------------ Arcware: IRC5 only, data never 0

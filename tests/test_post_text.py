@@ -48,7 +48,7 @@ def test_hostile_layer_and_file_names_only_reach_comments(robot, target):
     planned = hostile_program(robot)
     evil = emitter.emit(planned)
     assert list(evil) == list(tame)
-    (tame_data,), (evil_data,) = tame.values(), evil.values()
+    tame_data, evil_data = next(iter(tame.values())), next(iter(evil.values()))  # the program, first
     assert instructions(evil_data, target) == instructions(tame_data, target)
     assert check(target, evil_data) == []
     assert_matches_plan(planned, target, evil_data)
@@ -66,7 +66,7 @@ def test_hostile_layer_and_file_names_only_reach_comments(robot, target):
 @pytest.mark.parametrize("name", PROGRAM_NAMES)
 def test_any_program_name_becomes_a_valid_identifier(robot, target, name):
     files = registry.get_target(target).emit(hostile_program(robot, name=name))
-    (file_name, data), = files.items()
+    file_name, data = next(iter(files.items()))  # the program, first (RAPID: ARCSTOP.sys after it)
     if target.startswith("rapid"):
         # the name reaches only the MODULE line and the TPWrite string: check those in a small
         # module (rapidchecker takes a second per full program)

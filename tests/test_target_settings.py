@@ -26,9 +26,15 @@ PL_MM = [5, 10, 20, 40, 60, 80, 100, 120]
 
 
 def cell_file(tmp_path: Path, extra: str, name: str = "cell.toml") -> Path:
-    """The shipped HP6 cell with `extra` TOML after it."""
+    """The shipped HP6 cell with `extra` TOML after it; a [targets] table of `extra` takes the place
+    of the shipped [targets.inform] (its speed_unit kept in an extra [targets.inform])."""
     path = tmp_path / name
-    path.write_text(default_cell_path("hp6").read_text(encoding="utf-8") + "\n" + extra, encoding="utf-8")
+    shipped = default_cell_path("hp6").read_text(encoding="utf-8")
+    if "[targets" in extra:
+        shipped, block = shipped.split("\n[targets.inform]\n", 1)
+        unit = next(line for line in block.splitlines() if line.startswith("speed_unit"))
+        extra = extra.replace("[targets.inform]\n", f"[targets.inform]\n{unit}\n", 1)
+    path.write_text(shipped + "\n" + extra, encoding="utf-8")
     return path
 
 
@@ -64,7 +70,7 @@ def zoned_program(cell=None):
 
 def test_pl_mm_from_the_cell_file_sets_the_position_levels(tmp_path):
     cell = cad2robot.load_cell("hp6", cell_file(tmp_path, f"[targets.inform]\npl_mm = {PL_MM}\n"))
-    assert dict(cell.target_settings("inform")) == {"pl_mm": tuple(float(v) for v in PL_MM)}
+    assert dict(cell.target_settings("inform")) == {"speed_unit": "mm/s", "pl_mm": tuple(float(v) for v in PL_MM)}
     assert dict(cell.target_settings("rapid")) == {}
     # every level is the widest whose distance is not wider than the zone:
     # default table: 7 mm -> none (fine), 20 -> PL1 (12.5), 100 -> PL4 (100)
@@ -162,8 +168,9 @@ def test_target_tables_need_the_installed_targets_schemas(tmp_path):
     error = caught.value
     assert error.file == str(path) and "key 'targets'" in error.message
     assert "installed targets" in error.message and "cad2robot.load_cell" in error.hint
-    # the same file without the table loads through either door
-    plain = cell_file(tmp_path, "", name="plain.toml")
+    # the same file without the table (the shipped one's [targets.inform] taken out) loads through either door
+    plain = tmp_path / "plain.toml"
+    plain.write_text(default_cell_path("hp6").read_text(encoding="utf-8").split("\n[targets.inform]\n")[0])
     assert load_cell(plain).targets == {} and cad2robot.load_cell("hp6", plain).targets == {}
     # the schemas cad2robot.load_cell passes are the emitters' own declarations
     schemas = registry.settings_schemas()

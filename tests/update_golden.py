@@ -74,7 +74,10 @@ _PLANS: dict[tuple[str, str], object] = {}
 def planned(sample: str, robot_name: str):
     """The planned program of a sample on a robot with its shipped cell; PlanningError when it does not plan."""
     from cad2robot.api import load
-    from compiler.cell import load_cell
+    from cad2robot.api import load_cell as load_cell_checked
+
+    def load_cell(robot_name):  # the shipped cells' [targets.<name>] tables are checked against the targets
+        return load_cell_checked(robot_name)
     from compiler.planner import plan
 
     key = (sample, robot_name)
