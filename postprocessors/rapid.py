@@ -78,6 +78,7 @@ class SpeedOverride(Step):
     """`VelSet percent`: the share of the programmed speed the following moves run at."""
 
     percent: float
+    first: bool = False  # the override of the program's first move (`slow_the_first_move`)
 
 
 # VelSet's Max argument: the TCP speed it caps at, written as the 5000 mm/s of the predefined
@@ -103,7 +104,7 @@ def override_joint_speed(emitter: RapidEmitter, steps: list[Step]) -> list[Step]
             if joint:
                 wanted = min(100.0, 100.0 * emitter.joint_share(step))
             if abs(wanted - current) > 1e-9:
-                out.append(SpeedOverride(wanted))
+                out.append(SpeedOverride(wanted, first=isinstance(step, Move) and step.joint_share is not None))
                 current = wanted
         out.append(step)
     if current != 100.0:
@@ -348,7 +349,8 @@ class RapidEmitter(Emitter):
         return self.move("MoveC", motion, move, self.point(motion.via).name, self.point(motion.target).name)
 
     def step_speed_override(self, step: SpeedOverride) -> list[str]:
-        note = "joint moves at the planned share of the joint speeds" if step.percent < 100 else "programmed speeds"
+        note = ("the first move, from wherever the robot stands, at the cell's first_move_speed_ratio" if step.first
+                else "joint moves at the planned share of the joint speeds" if step.percent < 100 else "programmed speeds")
         return [self.comment(note), f"{INDENT * 2}VelSet {text.trimmed(step.percent, 2)}, {VELSET_MAX_MM_S};"]
 
     # ---------------------------------------------------------------- arc, I/O flavour (the book's weld_on / weld_off)

@@ -54,7 +54,10 @@ def test_golden_program_is_byte_identical(case):
 
 @pytest.mark.parametrize("case", [c for c in CASES if c.id not in SKIPPED], ids=lambda c: c.id)
 def test_golden_program_reads_back_as_the_plan(case):
-    (name, data), = golden_files(case).items()
+    # the program; beside a RAPID I/O-flavour program only the cell's arc-stop module (tests/test_post_safety.py)
+    files = golden_files(case)
+    assert set(files) - {"ARCSTOP.sys"} and len(files) - ("ARCSTOP.sys" in files) == 1, list(files)
+    name, data = next((n, d) for n, d in files.items() if n != "ARCSTOP.sys")
     planned = ug.planned(case.sample, case.robot)
     if case.target == "rapid":
         # rapidchecker is slow (pyparsing): the IRC5 programs here, the S4C+ and simulation

@@ -4,25 +4,29 @@ MODULE MOD_book_linear_weld_SIM
   ! cad2robot id 4c52f8eb
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
-  PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  LOCAL PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
-  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[350.000,25.000,125.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
-  CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p1:=[[50.000,100.000,60.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p2:=[[50.000,100.000,10.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p3:=[[250.000,100.000,10.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p4:=[[250.000,100.000,60.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST speeddata sp1000:=[1000,500,5000,1000];
-  CONST speeddata sp100:=[100,500,5000,1000];
-  CONST speeddata sp10:=[10,500,5000,1000];
+  LOCAL PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[350.000,25.000,125.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  LOCAL CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p1:=[[50.000,100.000,60.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p2:=[[50.000,100.000,10.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p3:=[[250.000,100.000,10.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p4:=[[250.000,100.000,60.000],[0.0435779,-0.8627299,0.4980973,-0.0754791],[0,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST speeddata sp1000:=[1000,500,5000,1000];
+  LOCAL CONST speeddata sp100:=[100,500,5000,1000];
+  LOCAL CONST speeddata sp10:=[10,500,5000,1000];
 
   PROC book_linear_weld_SIM()
     TPWrite "SIMULATION, arc off: book_linear_weld";
     ConfJ \On;
     ConfL \On;
     ! home cell home position
+    ! the first move, from wherever the robot stands, at the cell's first_move_speed_ratio
+    VelSet 10, 5000;
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
+    ! programmed speeds
+    VelSet 100, 5000;
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 1 segment 1 DXF line 1095 layer 'WELD 1 0 0 0 100 0' LINE
     MoveL p2, sp100, fine, tWeldGun\WObj:=wobjTable;

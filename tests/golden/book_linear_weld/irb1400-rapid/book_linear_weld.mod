@@ -3,17 +3,19 @@ MODULE MOD_book_linear_weld
   ! work object: drawing origin; tool: tWeldGun
   ! cad2robot id a63be047
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
-  PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  LOCAL PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
-  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[750.000,-350.000,200.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
-  CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p1:=[[50.000,100.000,60.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p2:=[[50.000,100.000,10.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p3:=[[250.000,100.000,10.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p4:=[[250.000,100.000,60.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST speeddata sp1000:=[1000,500,5000,1000];
-  CONST speeddata sp100:=[100,500,5000,1000];
-  CONST speeddata sp10:=[10,500,5000,1000];
+  LOCAL PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[750.000,-350.000,200.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  LOCAL CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p1:=[[50.000,100.000,60.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p2:=[[50.000,100.000,10.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p3:=[[250.000,100.000,10.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p4:=[[250.000,100.000,60.000],[0.0691453,-0.6064449,0.7903344,-0.0530571],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST speeddata sp1000:=[1000,500,5000,1000];
+  LOCAL CONST speeddata sp100:=[100,500,5000,1000];
+  LOCAL CONST speeddata sp10:=[10,500,5000,1000];
+  ! the interrupt of the arc-established input's drop during a weld
+  LOCAL VAR intnum arc_lost_int;
 
   PROC book_linear_weld()
     TPWrite "cad2robot: book_linear_weld";
@@ -22,8 +24,12 @@ MODULE MOD_book_linear_weld
     ! arc output off before the first motion
     weld_off;
     ! home cell home position
+    ! the first move, from wherever the robot stands, at the cell's first_move_speed_ratio
+    VelSet 10, 5000;
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
+    ! programmed speeds
+    VelSet 100, 5000;
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 1 segment 1 DXF line 1095 layer 'WELD 1 0 0 0 100 0' LINE
     MoveL p2, sp100, fine, tWeldGun\WObj:=wobjTable;
@@ -43,17 +49,35 @@ MODULE MOD_book_linear_weld
     RAISE;
   ENDPROC
 
-  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
-    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
+  LOCAL PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
+    ! current in A, voltage in V, wire feed in m/min (0 = the power source's own value)
     SetAO aoCurrent, current_a;
     SetAO aoVoltage, voltage_v;
-    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
+    SetAO aoWireFeed, wire_feed_m_min;
     SetDO doArcOn, 1;
     ! stop with an error when the arc is not established within 2 s
     WaitDI diArcEst, 1\MaxTime:=2;
+    ! from here on a drop of the arc-established input stops the weld
+    IDelete arc_lost_int;
+    CONNECT arc_lost_int WITH arc_lost;
+    ISignalDI diArcEst, 0, arc_lost_int;
+  ERROR
+    ! the arc goes out before the error stops the program
+    SetDO doArcOn, 0;
+    RAISE;
   ENDPROC
 
-  PROC weld_off()
+  LOCAL PROC weld_off()
+    IDelete arc_lost_int;
     SetDO doArcOn, 0;
   ENDPROC
+
+  LOCAL TRAP arc_lost
+    ! the arc was lost during a weld: robot and arc stop, the program ends
+    StopMove;
+    SetDO doArcOn, 0;
+    IDelete arc_lost_int;
+    TPWrite "cad2robot: arc lost during a weld, program ended";
+    EXIT;
+  ENDTRAP
 ENDMODULE

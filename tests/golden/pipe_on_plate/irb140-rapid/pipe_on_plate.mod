@@ -3,28 +3,30 @@ MODULE MOD_pipe_on_plate
   ! work object: drawing origin; tool: tWeldGun
   ! cad2robot id f071ea0e
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
-  PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  LOCAL PERS tooldata tWeldGun:=[TRUE,[[30.000,0.000,194.200],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
-  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[350.000,25.000,125.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
-  CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p1:=[[224.818,141.318,44.818],[0.3473967,0.2059911,-0.8976357,-0.1764466],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p2:=[[190.000,150.000,10.000],[0.3473967,0.2059911,-0.8976357,-0.1764466],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p3:=[[150.000,190.000,10.000],[0.3704131,0.7803820,-0.4890665,0.1208800],[0,-1,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p4:=[[110.000,150.000,10.000],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p5:=[[75.182,158.682,44.818],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p6:=[[61.664,162.053,58.336],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p7:=[[48.145,165.424,71.855],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p8:=[[34.627,168.795,85.373],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p9:=[[21.109,172.166,98.891],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p10:=[[7.591,175.537,112.409],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p11:=[[-5.927,178.908,125.927],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p12:=[[-19.445,182.279,139.445],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p13:=[[-32.964,185.650,152.964],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p14:=[[-46.482,189.021,166.482],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p15:=[[-60.000,192.392,180.000],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST speeddata sp1000:=[1000,500,5000,1000];
-  CONST speeddata sp50:=[50,500,5000,1000];
-  CONST speeddata sp6:=[6,500,5000,1000];
+  LOCAL PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[350.000,25.000,125.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  LOCAL CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p1:=[[224.818,141.318,44.818],[0.3473967,0.2059911,-0.8976357,-0.1764466],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p2:=[[190.000,150.000,10.000],[0.3473967,0.2059911,-0.8976357,-0.1764466],[0,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p3:=[[150.000,190.000,10.000],[0.3704131,0.7803820,-0.4890665,0.1208800],[0,-1,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p4:=[[110.000,150.000,10.000],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p5:=[[75.182,158.682,44.818],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p6:=[[61.664,162.053,58.336],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p7:=[[48.145,165.424,71.855],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p8:=[[34.627,168.795,85.373],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p9:=[[21.109,172.166,98.891],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p10:=[[7.591,175.537,112.409],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p11:=[[-5.927,178.908,125.927],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p12:=[[-19.445,182.279,139.445],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p13:=[[-32.964,185.650,152.964],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p14:=[[-46.482,189.021,166.482],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p15:=[[-60.000,192.392,180.000],[0.1764466,0.8976357,0.2059911,0.3473967],[0,-1,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST speeddata sp1000:=[1000,500,5000,1000];
+  LOCAL CONST speeddata sp50:=[50,500,5000,1000];
+  LOCAL CONST speeddata sp6:=[6,500,5000,1000];
+  ! the interrupt of the arc-established input's drop during a weld
+  LOCAL VAR intnum arc_lost_int;
 
   PROC pipe_on_plate()
     TPWrite "cad2robot: pipe_on_plate";
@@ -33,8 +35,12 @@ MODULE MOD_pipe_on_plate
     ! arc output off before the first motion
     weld_off;
     ! home cell home position
+    ! the first move, from wherever the robot stands, at the cell's first_move_speed_ratio
+    VelSet 10, 5000;
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
+    ! programmed speeds
+    VelSet 100, 5000;
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! generated_approach path 1 made by the planner
     MoveL p2, sp50, fine, tWeldGun\WObj:=wobjTable;
@@ -74,17 +80,35 @@ MODULE MOD_pipe_on_plate
     RAISE;
   ENDPROC
 
-  PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
-    ! current in A, voltage in V, wire feed in m/min (0 = set on the power source)
+  LOCAL PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
+    ! current in A, voltage in V, wire feed in m/min (0 = the power source's own value)
     SetAO aoCurrent, current_a;
     SetAO aoVoltage, voltage_v;
-    IF wire_feed_m_min > 0 SetAO aoWireFeed, wire_feed_m_min;
+    SetAO aoWireFeed, wire_feed_m_min;
     SetDO doArcOn, 1;
     ! stop with an error when the arc is not established within 2 s
     WaitDI diArcEst, 1\MaxTime:=2;
+    ! from here on a drop of the arc-established input stops the weld
+    IDelete arc_lost_int;
+    CONNECT arc_lost_int WITH arc_lost;
+    ISignalDI diArcEst, 0, arc_lost_int;
+  ERROR
+    ! the arc goes out before the error stops the program
+    SetDO doArcOn, 0;
+    RAISE;
   ENDPROC
 
-  PROC weld_off()
+  LOCAL PROC weld_off()
+    IDelete arc_lost_int;
     SetDO doArcOn, 0;
   ENDPROC
+
+  LOCAL TRAP arc_lost
+    ! the arc was lost during a weld: robot and arc stop, the program ends
+    StopMove;
+    SetDO doArcOn, 0;
+    IDelete arc_lost_int;
+    TPWrite "cad2robot: arc lost during a weld, program ended";
+    EXIT;
+  ENDTRAP
 ENDMODULE

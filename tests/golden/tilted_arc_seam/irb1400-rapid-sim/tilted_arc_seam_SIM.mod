@@ -4,28 +4,32 @@ MODULE MOD_tilted_arc_seam_SIM
   ! cad2robot id 99873e76
   ! SIMULATION: the same motion with the arc never lit
   ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
-  PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  LOCAL PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
   ! work object: the drawing origin in the robot base frame, mm
-  PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[750.000,-350.000,200.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
-  CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p1:=[[50.000,66.603,84.641],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p2:=[[50.000,86.603,50.000],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p3:=[[100.000,43.301,25.000],[0.2418448,-0.6644630,0.6963642,0.1227878],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p4:=[[150.000,86.603,50.000],[0.3420201,-0.9396926,0.0000000,0.0000000],[-1,0,-3,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p5:=[[200.000,129.904,75.000],[0.2418448,-0.6644630,0.6963642,0.1227878],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p6:=[[250.000,86.603,50.000],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST robtarget p7:=[[250.000,66.603,84.641],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
-  CONST speeddata sp1000:=[1000,500,5000,1000];
-  CONST speeddata sp80:=[80,500,5000,1000];
-  CONST speeddata sp6:=[6,500,5000,1000];
+  LOCAL PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[750.000,-350.000,200.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  LOCAL CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p1:=[[50.000,66.603,84.641],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p2:=[[50.000,86.603,50.000],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p3:=[[100.000,43.301,25.000],[0.2418448,-0.6644630,0.6963642,0.1227878],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p4:=[[150.000,86.603,50.000],[0.3420201,-0.9396926,0.0000000,0.0000000],[-1,0,-3,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p5:=[[200.000,129.904,75.000],[0.2418448,-0.6644630,0.6963642,0.1227878],[-1,0,-2,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p6:=[[250.000,86.603,50.000],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p7:=[[250.000,66.603,84.641],[0.0000000,0.0000000,0.9848078,0.1736482],[-1,0,-1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST speeddata sp1000:=[1000,500,5000,1000];
+  LOCAL CONST speeddata sp80:=[80,500,5000,1000];
+  LOCAL CONST speeddata sp6:=[6,500,5000,1000];
 
   PROC tilted_arc_seam_SIM()
     TPWrite "SIMULATION, arc off: tilted_arc_seam";
     ConfJ \On;
     ConfL \On;
     ! home cell home position
+    ! the first move, from wherever the robot stands, at the cell's first_move_speed_ratio
+    VelSet 10, 5000;
     MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
     ! transit path 1 made by the planner
+    ! programmed speeds
+    VelSet 100, 5000;
     MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
     ! approach path 1 segment 1 DXF line 553 layer 'WELD 1 0 0 80 0' LINE
     MoveL p2, sp80, fine, tWeldGun\WObj:=wobjTable;

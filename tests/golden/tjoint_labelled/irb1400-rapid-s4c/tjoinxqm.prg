@@ -1,0 +1,95 @@
+%%%
+  VERSION:1
+  LANGUAGE:ENGLISH
+%%%
+
+MODULE MOD_tjoinxqm
+  ! tjoint_labelled from tjoint_labelled.obj, written by cad2robot for irb1400 (ABB S4C+ RAPID)
+  ! work object: drawing origin; tool: tWeldGun
+  ! cad2robot id 2b34d440
+  ! torch tWeldGun: TCP in the flange (tool0) frame, mm; mass kg; centre of gravity mm
+  LOCAL PERS tooldata tWeldGun:=[TRUE,[[37.500,0.000,242.700],[0.9816272,0.0000000,0.1908090,0.0000000]],[2.000,[0.000,0.000,120.000],[1,0,0,0],0,0,0]];
+  ! work object: the drawing origin in the robot base frame, mm
+  LOCAL PERS wobjdata wobjTable:=[FALSE,TRUE,"",[[750.000,-350.000,200.000],[1.0000000,0.0000000,0.0000000,0.0000000]],[[0,0,0],[1,0,0,0]]];
+  LOCAL CONST jointtarget jHome:=[[0.0000,0.0000,0.0000,0.0000,30.0000,0.0000],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p1:=[[20.000,135.000,40.000],[0.0805214,-0.0333531,0.9203639,-0.3812272],[-1,-2,1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p2:=[[20.000,105.000,10.000],[0.0805214,-0.0333531,0.9203639,-0.3812272],[-1,-2,1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p3:=[[150.000,105.000,10.000],[0.0805214,-0.0333531,0.9203639,-0.3812272],[-1,-2,1,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p4:=[[280.000,105.000,10.000],[0.0805214,-0.0333531,0.9203639,-0.3812272],[-1,-2,0,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST robtarget p5:=[[280.000,135.000,40.000],[0.0805214,-0.0333531,0.9203639,-0.3812272],[-1,-2,0,0],[9E+09,9E+09,9E+09,9E+09,9E+09,9E+09]];
+  LOCAL CONST speeddata sp1000:=[1000,500,5000,1000];
+  LOCAL CONST speeddata sp200:=[200,500,5000,1000];
+  LOCAL CONST speeddata sp8:=[8,500,5000,1000];
+  ! the interrupt of the arc-established input's drop during a weld
+  LOCAL VAR intnum arc_lost_int;
+
+  PROC tjoinxqm()
+    TPWrite "cad2robot: tjoint_labelled";
+    ConfJ \On;
+    ConfL \On;
+    ! arc output off before the first motion
+    weld_off;
+    ! home cell home position
+    ! the first move, from wherever the robot stands, at the cell's first_move_speed_ratio
+    VelSet 10, 5000;
+    MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+    ! transit path 1 made by the planner
+    ! programmed speeds
+    VelSet 100, 5000;
+    MoveJ p1, sp1000, fine, tWeldGun\WObj:=wobjTable;
+    ! approach path 1 segment 1 layer 'WELD 1 0 0 200 0' OBJ l 1 (line 50)
+    MoveL p2, sp200, fine, tWeldGun\WObj:=wobjTable;
+    ! arc on: 180 A, 22.5 V
+    weld_on 180, 22.5, 0;
+    ! weld path 1 segment 2 layer 'WELD 0 180 22.5 8 0' OBJ l 1 (line 52)
+    MoveL p3, sp8, z1, tWeldGun\WObj:=wobjTable;
+    ! weld path 1 segment 2 layer 'WELD 0 180 22.5 8 0' OBJ l 1 (line 52)
+    MoveL p4, sp8, fine, tWeldGun\WObj:=wobjTable;
+    ! arc off
+    weld_off;
+    ! escape path 1 segment 3 layer 'WELD 1 0 0 200 10' OBJ l 1 (line 54)
+    MoveL p5, sp200, z10, tWeldGun\WObj:=wobjTable;
+    ! home cell home position
+    MoveAbsJ jHome\NoEOffs, sp1000, fine, tWeldGun;
+  ERROR
+    ! the arc goes out before the error stops the program
+    weld_off;
+    RAISE;
+  ENDPROC
+
+  PROC main()
+    tjoinxqm;
+  ENDPROC
+
+  LOCAL PROC weld_on(num current_a, num voltage_v, num wire_feed_m_min)
+    ! current in A, voltage in V, wire feed in m/min (0 = the power source's own value)
+    SetAO aoCurrent, current_a;
+    SetAO aoVoltage, voltage_v;
+    SetAO aoWireFeed, wire_feed_m_min;
+    SetDO doArcOn, 1;
+    ! stop with an error when the arc is not established within 2 s
+    WaitDI diArcEst, 1\MaxTime:=2;
+    ! from here on a drop of the arc-established input stops the weld
+    IDelete arc_lost_int;
+    CONNECT arc_lost_int WITH arc_lost;
+    ISignalDI diArcEst, 0, arc_lost_int;
+  ERROR
+    ! the arc goes out before the error stops the program
+    SetDO doArcOn, 0;
+    RAISE;
+  ENDPROC
+
+  LOCAL PROC weld_off()
+    IDelete arc_lost_int;
+    SetDO doArcOn, 0;
+  ENDPROC
+
+  LOCAL TRAP arc_lost
+    ! the arc was lost during a weld: robot and arc stop, the program ends
+    StopMove;
+    SetDO doArcOn, 0;
+    IDelete arc_lost_int;
+    TPWrite "cad2robot: arc lost during a weld, program ended";
+    EXIT;
+  ENDTRAP
+ENDMODULE
