@@ -243,6 +243,7 @@ EFFECTS = {
     "joints.limits_deg": ("irb1400", "book_linear_weld", None,
                           [[-160, 160], [-70, 70], [-65, 70], [-150, 150], [-115, 115], [-300, 300]], "robot"),
     "joints.joint_move_speed_ratio": ("irb1400", "book_linear_weld", None, 0.5, "plan"),
+    "motion.first_move_speed_ratio": ("irb1400", "book_linear_weld", None, 0.5, "program"),
     "sampling.max_step_mm": ("irb1400", "book_linear_weld", None, 0.5, "plan"),
     "sampling.max_step_deg": ("irb1400", "tilted_arc_seam", None, 0.5, "plan"),
     "sampling.time_step_ms": ("irb1400", "book_linear_weld", None, 8.0, "plan"),
