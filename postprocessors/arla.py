@@ -14,13 +14,21 @@ from cad2robot.core.units import m_to_mm
 
 from . import text
 from .base import Emitter, WeldValues, quaternion
-from .errors import EmitError
+from .errors import EmitError, SettingError
+from compiler.settings import Field
 from .lowering import Move
 
 KEYWORDS = frozenset("""
 program endprogram main endmain tool frame jpos pos use move joint linear circle via speed fine zone
-wait while endwhile switch case endswitch
+wait timeout while endwhile switch case endswitch
 """.split())
+
+# how long the arc start waits for the arc-established input: the 2 s of RAPID's weld_on (docs/arla.md)
+ARC_WAIT_S = 2
+# what the cell confirms before an ARLA program may light the arc: the S3's stop handling of its
+# outputs is not known here (no public ARLA manual), so the arc must be cut by the cell's wiring
+# on every stop (docs/postprocessors.md, "The arc when a program stops")
+ARC_STOP_CHOICES = ("wired",)
 
 # The basic S3 controller has 16 digital inputs and 16 outputs and no analog output
 # (REFERENCE.md section 7). Defaults used when the cell keeps the I/O-flavour names of an IRC5.
@@ -46,8 +54,20 @@ class ArlaEmitter(Emitter):
         [f"DO{n}" for n in range(1, IO_COUNT + 1)] + [f"DI{n}" for n in range(1, IO_COUNT + 1)])
     # the dialect's identifiers (docs/arla.md): 16 characters, written in capitals
     name_rules = text.NameRules(16, upper=True, reserved=reserved_words, what="ARLA program name")
+    settings_schema = {
+        "arc_stop": Field("string", choices=ARC_STOP_CHOICES,
+                          doc="wired: the cell's wiring cuts the arc on every stop of the S3 (its run signal in "
+                              "series with the arc contactor); no default, a program that lights the arc is "
+                              "refused without it"),
+    }
 
     def prepare(self):
+        if self.burns_the_arc() and not self.simulate and self.setting("arc_stop", None) is None:
+            raise SettingError(
+                "cell: an ARLA program cannot put the arc out when the S3 stops (the dialect has no stop or error "
+                "handler), and the cell does not say that its wiring does ([targets.arla] arc_stop)",
+                hint='wire the arc contactor through the S3\'s run signal so that every stop cuts the arc, then set '
+                     '[targets.arla] arc_stop = "wired" in the cell file (or write a --simulate program)')
         self.tool_name = self.names.take(self.cell.tool.name or "TORCH", prefix="T")
         self.frame_name = self.names.take(self.cell.wobj_name or "PART", prefix="F")
         self.arc_output, self.arc_input, self.io_problems = self._io()
@@ -156,7 +176,8 @@ class ArlaEmitter(Emitter):
         lines.append(self.comment("arc on"))
         lines.append(f"  DO{self.arc_output} = 1;")
         if self.arc_input is not None:
-            lines.append(f"  wait DI{self.arc_input} = 1;")
+            # at most ARC_WAIT_S: the wait's expiry stops the program, and the wiring puts the arc out
+            lines.append(f"  wait DI{self.arc_input} = 1 timeout {ARC_WAIT_S};")
         return lines
 
     def arc_change(self, motion, values):

@@ -183,7 +183,8 @@ class InformEmitter(Emitter):
             # a unit guessed wrong welds 6 times too slow (burn-through) or moves 6 times too fast: the
             # cell must say which the pendant is set to, the job cannot (REFERENCE.md section 8)
             raise SettingError(
-                "cell: the INFORM job's V= speeds need the controller's linear-speed unit, and the cell states none",
+                "cell: the INFORM job's V= speeds need the controller's linear-speed unit, and the cell states none "
+                "([targets.inform] speed_unit)",
                 hint='read the unit off the pendant (mm/s, cm/min, mm/min or in/min) and set [targets.inform] '
                      'speed_unit = "mm/s" (or the unit shown) in the cell file')
         # one position variable per step, numbered from 0 in program order, as controller-written

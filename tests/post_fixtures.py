@@ -67,7 +67,7 @@ def make_cell(robot, arc: ArcControl | None = None, arc_flavour: str | None = No
                 tool=ToolData(name="torch", tcp=tcp_pose(), mass_kg=1.5, cog_m=np.array([0.0, 0.0, 0.1])),
                 wobj=wobj_pose(), home_q=deg_to_rad(np.array(JOINTS_DEG["home"])), arc=arc or ArcControl(),
                 # INFORM writes no V= without the pendant's unit (the shipped hp6 cell states it too)
-                targets={"inform": {"speed_unit": "mm/s"}})
+                targets={"inform": {"speed_unit": "mm/s"}, "arla": {"arc_stop": "wired"}})
     return cell if arc_flavour is None else with_arc_flavour(cell, arc_flavour)
 
 

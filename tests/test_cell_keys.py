@@ -208,7 +208,8 @@ FAR = {"wobj": {"origin_mm": [1050.0, -350.0, 200.0]}}
 PULSES = {"targets": {"inform": {"pulses_per_deg": [1000, 1000, 1000, 800, 800, 500], "zero_pulse": [0] * 6}}}
 # key -> (robot, sample, target, new value in file units, what must change[, other sections for both runs])
 # "program": the emitted text; "plan": trajectory or report; "fails:<check>": the plan is refused by it;
-# "plans": a plan refused by default is made; "robot": the cell's robot limits
+# "plans": a plan refused by default is made; "robot": the cell's robot limits; "required": the shipped
+# cell states it, and the program is refused without it
 EFFECTS = {
     "robot": ("irb140", "book_linear_weld", None, None, "robot"),
     "base": ("irb140", "book_linear_weld", None, "irb140", "robot"),
@@ -265,6 +266,7 @@ EFFECTS = {
     "targets.inform.zero_pulse": ("hp6", "book_linear_weld", None, [5, 5, 5, 5, 5, 5], "program", PULSES),
     "targets.inform.user_frame": ("hp6", "book_linear_weld", None, 3, "program"),
     "targets.inform.tool_number": ("hp6", "book_linear_weld", None, 2, "program"),
+    "targets.arla.arc_stop": ("irb1500", "book_linear_weld", None, "wired", "required"),
     "targets.rapid.arc_flavour": ("irb140", "wired", None, "arcware", "program"),
     "targets.rapid-s4c.arc_flavour": ("irb1400", "wired", None, "arcware", "refused"),  # no S4C+ Arcware here
     "weld.allow_restarts": ("irb1400", "pipe_circle", None, True, "plans"),
@@ -341,6 +343,14 @@ def test_the_key_takes_effect(key, tmp_path):
             return
         base, new = detected_seams(robot, sample, {}, label), detected_seams(robot, sample, sections, label)
         assert base[0] != "refused" and new != base, (base, new)
+        return
+    if effect == "required":  # the shipped cell states it; without it the program is refused, naming it
+        shipped = (REPO / "compiler" / "data" / "cells" / f"{robot}.toml").read_text(encoding="utf-8")
+        cell_file = tmp_path / "cell.toml"
+        cell_file.write_text(re.sub(rf"^{name} = .*$", "", shipped, flags=re.M), encoding="utf-8")
+        assert baseline(robot, sample, target, extra)[0] not in ("refused", "failed")
+        refused = outcome(robot, sample, target, {}, cell_file)
+        assert refused[0] == "refused" and name in refused[1], refused
         return
     base = baseline(robot, sample, target, extra)
     if name.endswith("quat"):  # the default cells give the rotation as Euler angles: one or the other

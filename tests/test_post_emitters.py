@@ -469,7 +469,7 @@ def test_arla_schedules_and_io(programs):
     assert "! schedule 1 = 150 A, 21.3 V" in text
     assert "! schedule 2 = 160 A, 22 V, wire 6.5 m/min" in text
     seq = text[text.index("main;"):]
-    assert "  DO9 = 1;\n  DO10 = 0;\n  DO11 = 0;\n  DO12 = 0;\n  ! arc on\n  DO8 = 1;\n  wait DI8 = 1;\n" in seq
+    assert "  DO9 = 1;\n  DO10 = 0;\n  DO11 = 0;\n  DO12 = 0;\n  ! arc on\n  DO8 = 1;\n  wait DI8 = 1 timeout 2;\n" in seq
     assert "  DO9 = 0;\n  DO10 = 1;\n  DO11 = 0;\n  DO12 = 0;\n" in seq  # schedule 2 along the weld
     assert "move P5 circle via P4 speed 8 fine;" in seq
     assert "move P6 linear speed 100 zone 50;" in seq
@@ -481,7 +481,7 @@ def test_arla_takes_s3_io_from_the_cell_and_refuses_others():
     assert arla_check.check(data) == []
     _, moves, _ = readback.read_arla(data, arc_output=3)
     assert [m.lit for m in moves] == [m.arc_on for m in planned.motions]
-    assert b"wait DI5 = 1;" in data and b"DO8" not in data
+    assert b"wait DI5 = 1 timeout 2;" in data and b"DO8" not in data
     assert b"DO9 = 0;\n  DO10 = 1;\n  DO11 = 1;\n  DO12 = 1;" in data  # schedule 14
     with pytest.raises(EmitError, match="schedule 16"):
         emit(fx.make_program("irb1500", arc=ArcControl(schedule_base=15)), "arla")

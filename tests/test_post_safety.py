@@ -230,3 +230,26 @@ def test_the_first_motion_runs_at_the_cells_reduced_speed(case):
         assert how == "joint" and point == "HOME"
         planned = m_to_mm(JOINT_MOVE_TCP_SPEED_M_S) * share / settings.joint_move_speed_ratio
         assert float(speed) == pytest.approx(planned, abs=0.05)
+
+
+# ------------------------------------------------------------------ ARLA: no stop handler, so the cell's wiring
+
+
+def test_an_arla_program_that_lights_the_arc_needs_the_cells_word_that_its_wiring_cuts_it():
+    import dataclasses
+
+    from postprocessors.errors import SettingError
+
+    planned = fx.make_program("irb1500")
+    unwired = dataclasses.replace(planned, cell=dataclasses.replace(planned.cell, targets={}))
+    with pytest.raises(SettingError, match=r"no stop or error handler.*arc_stop") as caught:
+        registry.get_target("arla").emit(unwired)
+    assert caught.value.exit_code == 2 and 'arc_stop = "wired"' in caught.value.hint
+    # the simulation lights nothing: written without it; with it, every wait has its time-out
+    simulation = next(iter(registry.get_target("arla").emit(unwired, simulate=True).values()))
+    assert arla_check.check(simulation) == [] and b"DO8 = 1" not in simulation
+    data = next(iter(registry.get_target("arla").emit(planned).values()))
+    prog, errors = arla_check.parse(data)
+    waits = [fields for _, kind, fields in prog.statements if kind == "wait"]
+    assert errors == [] and waits == [(8, 1, 2)]  # one run of welds: one arc start
+    assert arla_check.check(data.replace(b"wait DI8 = 1 timeout 2;", b"wait DI8 = 1;")) != []

@@ -150,7 +150,7 @@ def test_the_refusals_say_what_is_known(tmp_path):
     assert caught.value.hint == "known in [targets.rapid-s4c]: arc_flavour"
     with pytest.raises(CellError) as caught:
         cad2robot.load_cell("hp6", cell_file(tmp_path, "[targets.arla]\npl_mm = [1]\n"))
-    assert caught.value.hint == "known in [targets.arla]: (none: this target has no settings)"
+    assert caught.value.hint == "known in [targets.arla]: arc_stop"
 
 
 def test_the_cli_refuses_a_bad_table_with_status_2(tmp_path, capsys):
@@ -177,7 +177,7 @@ def test_target_tables_need_the_installed_targets_schemas(tmp_path):
     assert set(schemas) == {"arla", "inform", "rapid", "rapid-s4c"}
     assert list(schemas["inform"]) == ["pl_mm", "speed_unit", "job", "pulses_per_deg", "zero_pulse", "user_frame",
                                        "tool_number"]
-    assert list(schemas["rapid"]) == list(schemas["rapid-s4c"]) == ["arc_flavour"] and schemas["arla"] == {}
+    assert list(schemas["rapid"]) == list(schemas["rapid-s4c"]) == ["arc_flavour"] and list(schemas["arla"]) == ["arc_stop"]
     assert load_cell(path, target_schemas=schemas).target_settings("inform")["pl_mm"][3] == 40.0
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 NUM = r"-?\d+(?:\.\d+)?"
 NAME = r"[A-Z][A-Z0-9_]{0,15}"
 KEYWORDS = set("""program endprogram main endmain tool frame jpos pos use move joint linear circle via speed
-fine zone wait while endwhile do switch case endswitch""".split())
+fine zone wait timeout while endwhile do switch case endswitch""".split())
 XYZQ = rf"\[({NUM}),({NUM}),({NUM})\],\[({NUM}),({NUM}),({NUM}),({NUM})\]"
 DECL_POSE = re.compile(rf"  (tool|frame) ({NAME}) = {XYZQ};\Z")
 DECL_JPOS = re.compile(rf"  jpos ({NAME}) = \[({NUM}),({NUM}),({NUM}),({NUM}),({NUM}),({NUM})\];\Z")
@@ -21,7 +21,7 @@ DECL_POS = re.compile(rf"  pos ({NAME}) = {XYZQ},\[(-?\d+),(-?\d+),(-?\d+),(\d+)
 USE = re.compile(rf"  use (tool|frame) ({NAME});\Z")
 MOVE = re.compile(rf"  move ({NAME}) (joint|linear|circle via ({NAME})) speed ({NUM}) (fine|zone ({NUM}));\Z")
 SET_DO = re.compile(r"  DO(\d+) = ([01]);\Z")
-WAIT_DI = re.compile(r"  wait DI(\d+) = ([01]);\Z")
+WAIT_DI = re.compile(r"  wait DI(\d+) = ([01]) timeout ([1-9]\d*);\Z")  # every wait has its time-out
 WHILE = re.compile(r"  while DI(\d+) = ([01]) do\Z")
 COMMENT = re.compile(r"\s*!([ -~]*)\Z")
 
@@ -136,7 +136,7 @@ def parse(data: bytes) -> tuple[Program, list[str]]:
             elif m := WAIT_DI.match(line):
                 if not 1 <= int(m.group(1)) <= 16:
                     error(n, f"DI{m.group(1)}: the S3 has DI1..DI16")
-                prog.statements.append((n, "wait", (int(m.group(1)), int(m.group(2)))))
+                prog.statements.append((n, "wait", (int(m.group(1)), int(m.group(2)), int(m.group(3)))))
             elif m := WHILE.match(line):
                 loops += 1
                 prog.statements.append((n, "while", (int(m.group(1)), int(m.group(2)))))
