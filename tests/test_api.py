@@ -33,10 +33,10 @@ def test_the_readme_example_runs_as_written(tmp_path):
                           timeout=300, env={**os.environ, "PYTHONPATH": str(REPO)})
     assert proc.returncode == 0, proc.stderr
     cycle, files = proc.stdout.splitlines()[0].split(" ", 1)
-    prg = fx.file_name("rapid-s4c", "book_linear_weld")  # 12 characters on the S4C+: book_linej5s.prg
-    assert prg == "book_linej5s.prg"
-    assert float(cycle) > 0 and files == f"[{prg!r}]"
-    assert proc.stdout.splitlines()[1] == f"['out/{prg}']"
+    prg = fx.file_name("rapid-s4c", "book_linear_weld")  # 8 characters on the S4C+ (8.3): book_j5s.prg
+    assert prg == "book_j5s.prg"
+    assert float(cycle) > 0 and files == str(sorted([prg, "ARCSTOP.sys"]))
+    assert proc.stdout.splitlines()[1] == str([f"out/{prg}", "out/ARCSTOP.sys"])
     assert (tmp_path / "out" / prg).read_bytes().startswith(b"%%%")
 
 
@@ -62,7 +62,7 @@ def test_emit_defaults_to_the_robot_language_and_names_other_targets():
 
     with pytest.raises(CellError, match="--force-target"):
         cad2robot.emit(planned, "rapid")
-    assert list(cad2robot.emit(planned, "rapid", force_target=True)) == ["book_linear_weld.mod"]
+    assert list(cad2robot.emit(planned, "rapid", force_target=True)) == ["book_linear_weld.mod", "ARCSTOP.sys"]
 
 
 def test_load_cell_overrides_by_section_in_file_units():

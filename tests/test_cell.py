@@ -18,7 +18,10 @@ DEFAULT = Path(__file__).resolve().parents[1] / "compiler/data/cells/irb1400.tom
 
 @pytest.mark.parametrize("robot", ["irb1400", "irb140", "irb1500", "hp6"])
 def test_every_robot_has_a_default_cell_with_home_inside_the_limits(robot):
-    cell = load_cell(robot_name=robot)
+    import cad2robot
+
+    # the front door: the hp6 and irb1500 cells carry [targets.<name>] tables, checked against the targets
+    cell = cad2robot.load_cell(robot)
     model = cell.robot
     assert cell.robot_name == model.name == robot
     assert model.within_limits(cell.home_q)

@@ -128,10 +128,10 @@ def test_sigma_floor_skips_only_values_above_it(name):
 
 @pytest.mark.parametrize("name", list_robots())
 def test_capped_score_is_the_capped_full_score_bit_for_bit(name):
-    from compiler.cell import load_cell
+    from cad2robot.api import load_cell
     from compiler.constraints import score_function
 
-    cell = load_cell(robot_name=name)
+    cell = load_cell(name)  # the shipped cells' [targets.<name>] tables need the targets' schemas
 
     robot = cell.robot
     settings = cell.settings

@@ -97,7 +97,9 @@ def test_turn_search_of_many_paths_at_once_is_each_paths_own(strict):
 
 @pytest.mark.parametrize("robot_name", ["irb1400", "hp6"])
 def test_report_configuration_of_many_joint_vectors_at_once(robot_name):
-    robot = load_cell(robot_name=robot_name).robot
+    from cad2robot.api import load_cell as load_shipped  # the hp6 cell has a [targets.inform] table
+
+    robot = load_shipped(robot_name).robot
     rng = np.random.default_rng(3)
     lo, hi = robot.joint_limits[:, 0], robot.joint_limits[:, 1]
     q = lo + (hi - lo) * rng.uniform(0.05, 0.95, size=(40, 6))

@@ -90,7 +90,9 @@ def test_every_sample_sampled_ten_times_as_densely_stays_within_the_limits(robot
     from compiler.errors import PlanningError
     from compiler.planner import plan
 
-    cell = load_cell(robot_name=robot_name)
+    from cad2robot.api import load_cell as load_shipped  # the hp6 / irb1500 cells have [targets.<name>] tables
+
+    cell = load_shipped(robot_name)
     cell = dataclasses.replace(cell, settings=dataclasses.replace(cell.settings, time_step_s=PLAN_STEP_S))
     options = ug.MESH_SAMPLES.get(ug.sample_file(sample).rsplit("/", 1)[-1], {})
     program = load(str(ug.REPO / ug.sample_file(sample)), cell=cell, **options)
