@@ -164,12 +164,11 @@ class Emitter:
         refuse_unchecked(planned)
         self.planned = planned
         self.simulate = simulate
-        if main is None:
-            main = self.main_by_default
-        self.main = main
-        if main and not self.writes_main:
-            raise OptionError(f"target {self.name} has no main routine to add (--main is for RAPID)",
-                              hint="leave out --main")
+        if main is not None and not self.writes_main:
+            flag = "--main" if main else "--no-main"
+            raise OptionError(f"target {self.name} has no main routine to add or leave out ({flag} is for RAPID)",
+                              hint=f"leave out {flag}")
+        self.main = self.main_by_default if main is None else main
         self.robot = planned.robot
         self.cell = planned.cell
         self.motions = tuple(planned.motions)

@@ -97,11 +97,13 @@ def catalogue(tmp_path_factory):
 def test_batch_writes_what_single_compiles_write_and_reports_the_broken_one(catalogue):
     singles, summary = catalogue["singles"], catalogue["summary"]
     assert singles["broken.dxf"] == (3, {})
-    assert all(code == 0 and len(files) == 1 for name, (code, files) in singles.items() if name != "broken.dxf")
+    # each drawing's program, and beside it the cell's ARCSTOP.sys (the same bytes for every drawing)
+    assert all(code == 0 and len(set(files) - {"ARCSTOP.sys"}) == 1 for name, (code, files) in singles.items()
+               if name != "broken.dxf")
     expected = {}
     for name, (_, files) in singles.items():
         expected.update(files)
-    assert len(expected) == 19  # 19 programs of distinct names
+    assert len(expected) == 20  # 19 programs of distinct names, and the one ARCSTOP.sys of the cell
     assert programs(catalogue["out"]) == expected  # byte for byte, nothing of the broken one
     assert catalogue["code"] == 3  # the broken drawing's exit code
     rows = {Path(r["input"]).name: r for r in summary["inputs"]}
@@ -210,7 +212,9 @@ def test_programs_of_one_name_from_two_drawings_are_not_overwritten(tmp_path, ca
     for path in (first, second):
         assert run(["compile", path, "--robot", ROBOT, "-o", tmp_path / path.stem], capsys) == 0
         singles[path] = programs(tmp_path / path.stem)
-    assert list(singles[first]) == list(singles[second]) and len(singles[first]) == 1  # one file name
+    # one program file name (beside it the cell's ARCSTOP.sys, the same bytes for both)
+    assert list(singles[first]) == list(singles[second]) and len(singles[first]) == 2
+    assert singles[first]["ARCSTOP.sys"] == singles[second]["ARCSTOP.sys"]
     assert singles[first] != singles[second]  # two programs
     code = cli.main(["batch", str(first), str(second), "--robot", ROBOT, "-o", str(tmp_path / "out"), "--jobs", "1"])
     captured = capsys.readouterr()

@@ -40,6 +40,8 @@ def _other(name: str, value):
         return "inch"
     if name == "seams":
         return SeamSettings(LABEL)
+    if name == "main":  # None: the target's default; True / False: asked for
+        return True
     if name in ("target", "name"):
         return "arla" if name == "target" else "Frame"
     raise AssertionError(f"no other value known for the field {name!r} = {value!r}: add one here")

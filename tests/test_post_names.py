@@ -137,6 +137,12 @@ def test_main_adds_a_main_that_calls_the_program_and_only_where_there_is_one():
         with pytest.raises(OptionError, match="--main") as caught:
             emit(target, "frame", main=True)
         assert caught.value.exit_code == 2
+        with pytest.raises(OptionError, match="--no-main"):
+            emit(target, "frame", main=False)
+    # the S4C+ .prg brings its main unless told not to; the IRC5 module only when told to
+    assert b"  PROC main()\n" in emit("rapid-s4c", "frame")[1]
+    assert b"PROC main" not in emit("rapid-s4c", "frame", main=False)[1]
+    assert b"PROC main" not in emit("rapid", "frame")[1]
 
 
 # ------------------------------------------------------------------ one folder, several drawings

@@ -342,6 +342,7 @@ def _write_outputs(args, results: list[JobResult]) -> list[dict]:
     """Each input's programs (in input order, the first to claim a file name keeps it), then batch.json."""
     out_dir = Path(args.output_dir)
     claimed: dict[str, str] = {}
+    claimed_bytes: dict[str, bytes] = {}  # a file two inputs write alike (RAPID's ARCSTOP.sys of one cell) is no clash
     rows = []
     for result in results:
         given = args.inputs[result.index]
@@ -349,14 +350,17 @@ def _write_outputs(args, results: list[JobResult]) -> list[dict]:
                "cycle_time_s": None, "seconds": round(result.seconds, 3), "error": result.error,
                "failures": list(result.failures)}
         if result.status != "failed":
-            clash = next((name for name in result.programs if name.casefold() in claimed), None)
+            clash = next((name for name, data in result.programs.items()
+                          if name.casefold() in claimed and claimed_bytes[name.casefold()] != data), None)
             if clash is not None:
                 error = OutputError(f"its program {clash} has the name of {claimed[clash.casefold()]}'s; nothing of it "
                                     "is written", hint="rename one of the drawings")
                 row.update(status="failed", exit_code=error.exit_code, error=str(error))
             else:
                 written = write_atomically({out_dir / name: data for name, data in result.programs.items()})
-                claimed.update({name.casefold(): given for name in result.programs})
+                for name, data in result.programs.items():
+                    claimed.setdefault(name.casefold(), given)
+                    claimed_bytes.setdefault(name.casefold(), data)
                 row["programs"] = [str(path) for path in written]
                 row["cycle_time_s"] = json.loads(result.report).get("cycle_time_s")
         rows.append(row)
