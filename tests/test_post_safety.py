@@ -253,3 +253,47 @@ def test_an_arla_program_that_lights_the_arc_needs_the_cells_word_that_its_wirin
     waits = [fields for _, kind, fields in prog.statements if kind == "wait"]
     assert errors == [] and waits == [(8, 1, 2)]  # one run of welds: one arc start
     assert arla_check.check(data.replace(b"wait DI8 = 1 timeout 2;", b"wait DI8 = 1;")) != []
+
+
+# ------------------------------------------------------------------ INFORM: the controller generation's own limits
+
+
+@pytest.mark.parametrize("controller,fields", [("NX100", 6), ("DX100", 24), ("DX200", None), ("YRC1000", None)])
+def test_rconf_has_the_field_count_of_the_controller_generation(controller, fields):
+    import dataclasses
+
+    from postprocessors.errors import EmitError
+
+    planned = fx.make_program("hp6")
+    robot = dataclasses.replace(planned.robot, controller=controller)
+    planned = dataclasses.replace(planned, robot=robot, cell=dataclasses.replace(planned.cell, robot=robot))
+    if fields is None:  # no manual at hand for its count: refused, not guessed
+        with pytest.raises(EmitError, match=rf"controller '{controller}': the number of ///RCONF fields"):
+            registry.get_target("inform").emit(planned)
+        return
+    data = next(iter(registry.get_target("inform").emit(planned).values())).decode("ascii")
+    rconfs = [line for line in data.split("\r\n") if line.startswith("///RCONF ")]
+    assert rconfs and all(len(line.split()[1].split(",")) == fields for line in rconfs)
+    # the six flags the oracle works out, then zeros
+    from support import config_oracle
+
+    first = rconfs[0].split()[1].split(",")
+    assert tuple(int(v) for v in first[:6]) == config_oracle.rconf(planned.robot, planned.motions[0].target.q)
+    assert set(first[6:]) <= {"0"}
+
+
+@pytest.mark.parametrize("key", ["user_frame", "tool_number"])
+def test_frame_and_tool_numbers_are_held_to_the_nx100s_range(tmp_path, key):
+    import cad2robot
+    from compiler.cell import default_cell_path
+    from compiler.errors import CellError
+
+    shipped = default_cell_path("hp6").read_text(encoding="utf-8")
+    for value, ok in ((23, True), (24, False), (64, False)):
+        path = tmp_path / f"{key}{value}.toml"
+        path.write_text(shipped.replace("[targets.inform]\n", f"[targets.inform]\n{key} = {value}\n"), encoding="utf-8")
+        if ok:
+            assert cad2robot.load_cell("hp6", path).target_settings("inform")[key] == value
+        else:
+            with pytest.raises(CellError, match=rf"targets\.inform\.{key}"):
+                cad2robot.load_cell("hp6", path)
