@@ -10,12 +10,12 @@ import re
 import numpy as np
 
 from compiler.program import ArcControl, Target
+from compiler.settings import Field
 from cad2robot.core.units import m_to_mm
 
 from . import text
 from .base import Emitter, WeldValues, quaternion
 from .errors import EmitError, SettingError
-from compiler.settings import Field
 from .lowering import Move
 
 KEYWORDS = frozenset("""

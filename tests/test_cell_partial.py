@@ -118,7 +118,8 @@ def test_the_moved_settings_are_read_from_their_targets_table_and_are_in_the_cac
     plain = cad2robot.load_cell("hp6")
     numbered = cad2robot.load_cell("hp6", targets={"inform": {"user_frame": 4, "tool_number": 3}})
     arcware = cad2robot.load_cell("irb140", targets={"rapid": {"arc_flavour": "arcware"}})
-    assert numbered.target_settings("inform") == {"user_frame": 4, "tool_number": 3}
+    # the shipped cell's speed_unit stays beside the overrides
+    assert numbered.target_settings("inform") == {"speed_unit": "mm/s", "user_frame": 4, "tool_number": 3}
     assert arcware.target_settings("rapid")["arc_flavour"] == "arcware"
     assert fingerprint(numbered) != fingerprint(plain)
     assert fingerprint(arcware) != fingerprint(cad2robot.load_cell("irb140"))

@@ -330,7 +330,7 @@ def test_check_and_compile_plan_the_detected_seams_on_irb1400(sample, tmp_path, 
     args = [str(SAMPLES / sample), "--detect-seams", "--label", LABEL, "--robot", "irb1400"]
     assert main(["check", *args]) == 0
     assert main(["compile", *args, "-o", str(tmp_path)]) == 0
-    (program,) = tmp_path.iterdir()
+    (program,) = [p for p in tmp_path.iterdir() if p.name != "ARCSTOP.sys"]  # the cell's arc-stop module beside it
     seams = len(detected(SAMPLES / sample).paths)
     assert seams == {"tjoint_plates.stl": 2, "tube_frame.stl": 16}[sample]
     # the default cell lights the arc with its I/O routine: once per seam, with the label's values

@@ -131,7 +131,8 @@ def assert_matches_plan(planned: PlannedProgram, target: str, data: bytes, simul
             # against hand-worked joint vectors), not from the compiler's own functions
             from support import config_oracle
 
-            expected = config_oracle.rconf(robot, planned_target.q) if target == "inform" else \
+            # the oracle's RCONF has 8 fields (the last two always 0); the NX100 job writes its 6
+            expected = config_oracle.rconf(robot, planned_target.q)[:6] if target == "inform" else \
                 config_oracle.confdata(robot, planned_target.q)
             assert tuple(point.config) == tuple(expected)
     # zones: the plan's zone at each motion's end, fine where the arc is lit or put out after it and

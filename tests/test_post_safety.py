@@ -278,7 +278,7 @@ def test_rconf_has_the_field_count_of_the_controller_generation(controller, fiel
     from support import config_oracle
 
     first = rconfs[0].split()[1].split(",")
-    assert tuple(int(v) for v in first[:6]) == config_oracle.rconf(planned.robot, planned.motions[0].target.q)
+    assert tuple(int(v) for v in first[:6]) == config_oracle.rconf(planned.robot, planned.motions[0].target.q)[:6]
     assert set(first[6:]) <= {"0"}
 
 

@@ -130,7 +130,7 @@ def test_the_arc_burns_again_the_overlap_back_over_the_bead_by_forward_kinematic
 def _procedures(text: str) -> dict[str, tuple[list[str], list[str]]]:
     """name -> (statements, error handler statements), comments and blank lines left out."""
     out = {}
-    for m in re.finditer(r"\n\s*PROC (\w+)\(.*?\)\n(.*?)\n\s*ENDPROC", text, re.S):
+    for m in re.finditer(r"\n\s*(?:LOCAL )?PROC (\w+)\(.*?\)\n(.*?)\n\s*ENDPROC", text, re.S):
         lines = [s.strip() for s in m.group(2).splitlines()]
         lines = [s for s in lines if s and not s.startswith("!")]
         if "ERROR" in lines:
@@ -186,9 +186,10 @@ def run_rapid(procs, name, outputs, fail_at: int, counter: list[int], at_error: 
 @pytest.mark.parametrize("target", ["rapid", "rapid-s4c"])
 def test_an_error_anywhere_leaves_the_arc_output_off(target):
     planned = fx.make_program("irb1400")
-    (data,) = registry.get_target(target).emit(planned).values()
+    data = next(iter(registry.get_target(target).emit(planned).values()))  # the program (ARCSTOP.sys after it)
     text = data.decode("latin-1")
     procs = _procedures(text)
+    assert {"weld_on", "weld_off"} <= set(procs)  # LOCAL PROC read too
     main = text[text.index("\n  PROC ") + 1:].split("(")[0].split()[-1]
     arc = planned.cell.arc.arc_on_output
     # the program run without an error: every motion and wait passed

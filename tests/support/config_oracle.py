@@ -72,4 +72,4 @@ def rconf(robot, q) -> tuple[int, ...]:
     rear = r < 0
     below = (cross > 0) != rear  # seen from the rear, the side of the line is mirrored
     half = [int(abs(_deg(q[k])) >= 180) for k in (3, 5, 0)]
-    return (0 if flip else 1, int(below), int(rear), *half)  # the NX100's six fields (HW0481924 section 4.1)
+    return (0 if flip else 1, int(below), int(rear), *half, 0, 0)
