@@ -19,6 +19,7 @@ from .ir import Source
 from .labels import is_weld_layer
 from .limits import raise_hint
 from .options import DEFAULT_READER_OPTIONS, MM_PER_UNIT, ReaderOptions
+from .step_seams import edges_of
 
 SUFFIXES = (".step", ".stp")
 INSTALL_HINT = "pip install 'cad2robot[step]'"
@@ -81,7 +82,7 @@ def read_step(path: str, options: ReaderOptions = DEFAULT_READER_OPTIONS) -> Dra
                 raise InputError(f"a shape of part {instance.part!r} on layer {layer!r} has faces", file=path,
                                  layer=layer, hint="put only the seam's edges (or sketch curves) on a WELD layer, "
                                                    "not a solid or a surface")
-            for edge in _edges(ocp, shape):
+            for edge in edges_of(ocp, shape):
                 curves.append(_weld_curve(ocp, edge, instance, layer, options.chord_tol_mm, entity_ids, path))
         if instance.definition not in meshed:
             meshed[instance.definition] = _triangles(ocp, instance.shape)
@@ -375,15 +376,6 @@ def _located(ocp: _Ocp, shape, matrix: np.ndarray):
 
 def _has_faces(ocp: _Ocp, shape) -> bool:
     return ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_FACE).More()
-
-
-def _edges(ocp: _Ocp, shape) -> list:
-    explorer = ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_EDGE)
-    edges = []
-    while explorer.More():
-        edges.append(ocp.TopoDS.TopoDS.Edge(explorer.Current()))
-        explorer.Next()
-    return edges
 
 
 # ---------------------------------------------------------------- curves

@@ -68,7 +68,7 @@ def detect(ocp, solids: list[Solid], settings: SeamSettings, primitive) -> list[
             section.Build()
             if not section.IsDone():
                 continue
-            for edge in _edges(ocp, section.Shape()):
+            for edge in edges_of(ocp, section.Shape()):
                 kind, curve = primitive(ocp, edge)
                 if curve.length * 1e-3 < 1e-9:
                     continue
@@ -78,7 +78,8 @@ def detect(ocp, solids: list[Solid], settings: SeamSettings, primitive) -> list[
     return _finished(found, settings)
 
 
-def _edges(ocp, shape) -> list:
+def edges_of(ocp, shape) -> list:
+    """The edges of an OCP shape, in the explorer's order."""
     explorer = ocp.TopExp.TopExp_Explorer(shape, ocp.TopAbs.TopAbs_ShapeEnum.TopAbs_EDGE)
     edges = []
     while explorer.More():

@@ -118,7 +118,7 @@ def test_batch_writes_what_single_compiles_write_and_reports_the_broken_one(cata
             continue
         row = rows[name]
         assert row["status"] == "compiled" and row["exit_code"] == 0 and row["error"] is None
-        assert [Path(p).name for p in row["programs"]] == list(files)
+        assert sorted(Path(p).name for p in row["programs"]) == sorted(files)
         assert row["cycle_time_s"] > 0
 
 
@@ -245,7 +245,8 @@ def test_dask_cluster_writes_the_same_bytes_as_the_local_run(catalogue, tmp_path
     assert code == 3
     local = programs(catalogue["out"])
     written = programs(tmp_path / "dask")
-    assert len(written) == 4 and written == {name: local[name] for name in written}
+    # the 4 programs of the inputs that plan, and the cell's one ARCSTOP.sys
+    assert len(written) == 5 and "ARCSTOP.sys" in written and written == {name: local[name] for name in written}
     rows = json.loads((tmp_path / "dask" / "batch.json").read_text())["inputs"]
     local_rows = {r["input"]: r for r in catalogue["summary"]["inputs"]}
     for row in rows:

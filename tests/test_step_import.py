@@ -236,7 +236,9 @@ def test_a_line_and_an_arc_compile_to_rapid_with_a_movec_and_check_plans_them(tm
     assert main(["check", str(file), "--robot", "irb1400"]) == 0
     out = tmp_path / "out"
     assert main(["compile", str(file), "--robot", "irb1400", "-o", str(out)]) == 0
-    (program,) = out.iterdir()
+    # the program, and beside it the cell's arc-stop event module (a program that lights the arc)
+    (program,) = [p for p in out.iterdir() if p.name != "ARCSTOP.sys"]
+    assert (out / "ARCSTOP.sys").is_file()
     text = program.read_text(encoding="latin-1")
     motions = [line.strip().split()[0] for line in text.splitlines() if line.strip().startswith(("MoveL", "MoveC"))]
     assert motions.count("MoveC") == 1
