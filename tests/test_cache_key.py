@@ -127,3 +127,26 @@ def test_a_record_refuses_what_no_reader_can_use():
         ReaderOptions(workpiece="fixture.obj")
     with pytest.raises(TypeError, match="unexpected reader option"):
         ReaderOptions.of(chord_tol=0.1)
+
+
+def test_a_cell_that_differs_only_in_a_fixture_misses_the_cache(tmp_path):
+    """End to end, through `compile` and the store (not the field walk): a fixture's size is an input."""
+    import cad2robot
+
+    def cell_file(top_mm):
+        # a partial cell on the shipped irb1400 cell: the table, and a box far from the part and the arm;
+        # one file, rewritten, so that nothing but the box differs
+        path = tmp_path / "cell.toml"
+        path.write_text(f'base = "irb1400"\n\n[[fixtures]]\nname = "table"\nkind = "box"\n'
+                        'min_mm = [0.0, 0.0, -30.0]\nmax_mm = [400.0, 400.0, 0.0]\n\n'
+                        f'[[fixtures]]\nname = "far box"\nkind = "box"\nmin_mm = [-2000.0, -2000.0, -10.0]\n'
+                        f'max_mm = [-1990.0, -1990.0, {top_mm}]\n', encoding="utf-8")
+        return cad2robot.load_cell(path=path)
+
+    drawing = REPO / "samples" / "book_linear_weld.dxf"
+    store = tmp_path / "cache"
+    first = cad2robot.compile(drawing, cell=cell_file(0.0), out_dir=tmp_path / "a", cache=store)
+    again = cad2robot.compile(drawing, cell=cell_file(0.0), out_dir=tmp_path / "a2", cache=store)
+    other = cad2robot.compile(drawing, cell=cell_file(1.0), out_dir=tmp_path / "b", cache=store)
+    assert (first.cached, again.cached) == (False, True)
+    assert not other.cached  # 1 mm of one box's height is another cell
