@@ -128,15 +128,21 @@ def test_a_torch_angle_that_drives_the_neck_into_the_web_is_refused_with_both_na
     assert weld[0].value < 0 and weld[0].distance_mm is not None and weld[0].line is not None
 
 
-def test_a_fixture_across_the_direct_move_forces_a_detour_that_stays_clear(tmp_path):
+def two_seams(tmp_path):
+    """Two 100 mm seams along x at y = 60 and 240 mm, each with a drawn 30 mm approach and escape."""
     dxf = DxfWriter()
     weld, air = dxf.layer(SEAM_A), dxf.layer(AIR)
     for y in (60.0, 240.0):
         dxf.line(air, (100, y, 30), (100, y, 0))
         dxf.line(weld, (100, y, 0), (200, y, 0))
         dxf.line(air, (200, y, 0), (200, y, 30))
-    drawing = tmp_path / "two.dxf"
-    drawing.write_text(dxf.text(), encoding="ascii")
+    path = tmp_path / "two.dxf"
+    path.write_text(dxf.text(), encoding="ascii")
+    return path
+
+
+def test_a_fixture_across_the_direct_move_forces_a_detour_that_stays_clear(tmp_path):
+    drawing = two_seams(tmp_path)
     text = tmp_path / "cell.toml"
     from support import REPO
 

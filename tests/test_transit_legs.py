@@ -21,16 +21,13 @@ from compiler.robot import pinmodel
 from compiler.program import MotionKind, Role
 from compiler.robot.links import robot_solids
 from support import REPO
-from support.dxfwriter import DxfWriter
 from support.planned import ROBOTS, SAMPLE_NAMES, planned_sample
 from test_collision import box_signed_distance, cylinder_signed_distance, oracle_solid, segment_triangles_distance
+from test_planner_collision import two_seams
 
 DENSE_STEP_M = 0.002  # at most this motion of any capsule end point between two oracle samples
 TOLERANCE_M = 1e-5  # the planner's clearances may be this much above the truth (docs/collision.md section 2)
 ON_LINE_M = 1e-4  # a via "on" a lift line: within 0.1 mm of it
-
-SEAM = "WELD 0 180 22.5 8 0"
-AIR = "WELD 1 0 0 100 0"
 
 
 # ------------------------------------------------------------------ the oracle
@@ -218,21 +215,7 @@ def test_the_oracle_sees_a_torch_driven_into_the_table_and_a_move_clear_of_it():
     assert float(oracle.margins(q_start[None]).min()) >= -TOLERANCE_M
 
 
-# ------------------------------------------------------------------ a detour past a post
-
-
-def two_seams(tmp_path):
-    """Two 100 mm seams along x at y = 60 and 240 mm, each with a drawn 30 mm approach and escape."""
-    dxf = DxfWriter()
-    weld, air = dxf.layer(SEAM), dxf.layer(AIR)
-    for y in (60.0, 240.0):
-        dxf.line(air, (100, y, 30), (100, y, 0))
-        dxf.line(weld, (100, y, 0), (200, y, 0))
-        dxf.line(air, (200, y, 0), (200, y, 30))
-    path = tmp_path / "two.dxf"
-    path.write_text(dxf.text(), encoding="ascii")
-    return path
-
+# ------------------------------------------------------------------ a detour past a post (test_planner_collision's two seams)
 
 POST = ([40.0, 170.0, 0.0], [160.0, 200.0, 150.0])  # beside the second seam's start, 40 mm off it
 
