@@ -189,10 +189,9 @@ def test_a_mesh_given_as_workpiece_is_checked(tmp_path):
     assert any("block.stl" in f.message for f in info.value.failures)
 
 
-def test_a_torch_that_reaches_back_into_the_forearm_is_refused(tmp_path):
-    # a hose bracket sticking 250 mm back and 150 mm out from the flange: at the book's
-    # poses it runs into the arm's forearm, which the check names
-    from support import REPO, SAMPLES
+def bracket_cell_file(tmp_path):
+    """The default IRB 1400 cell with a hose bracket 150 mm out and 250 mm back from the flange, radius 30 mm."""
+    from support import REPO
 
     default = (REPO / "compiler" / "data" / "cells" / "irb1400.toml").read_text(encoding="utf-8")
     bracket = default.replace("[[torch_body]]\nname = \"body\"", "[[torch_body]]\nname = \"hose bracket\"\n"
@@ -201,7 +200,15 @@ def test_a_torch_that_reaches_back_into_the_forearm_is_refused(tmp_path):
     assert bracket != default
     cell_file = tmp_path / "bracket.toml"
     cell_file.write_text(bracket, encoding="utf-8")
-    cell = cad2robot.load_cell(path=cell_file, torch={"turn_deg": 0})
+    return cell_file
+
+
+def test_a_torch_that_reaches_back_into_the_forearm_is_refused(tmp_path):
+    # a hose bracket sticking 250 mm back and 150 mm out from the flange: at the book's
+    # poses it runs into the arm's forearm, which the check names
+    from support import SAMPLES
+
+    cell = cad2robot.load_cell(path=bracket_cell_file(tmp_path), torch={"turn_deg": 0})
     with pytest.raises(PlanningError) as info:
         cad2robot.plan(cad2robot.load(SAMPLES / "book_linear_weld.dxf"), cell)
     arm = [f for f in info.value.failures if f.check == "link_clearance"]

@@ -28,9 +28,10 @@ from compiler.robot import pinmodel
 from compiler.collision.bodies import LINKS, build_scene, clearances
 from compiler.robot.links import robot_solids
 from postprocessors import registry
-from support import REPO, SAMPLES
+from support import SAMPLES
 from support.planned import planned_sample
 from test_collision import segments_distance
+from test_planner_collision import bracket_cell_file
 
 MM = 1e-3
 
@@ -39,15 +40,8 @@ MM = 1e-3
 
 
 def bracket_cell(tmp_path):
-    """The default IRB 1400 cell with a hose bracket 150 mm out and 250 mm back from the flange, radius 30 mm."""
-    default = (REPO / "compiler" / "data" / "cells" / "irb1400.toml").read_text(encoding="utf-8")
-    text = default.replace("[[torch_body]]\nname = \"body\"", "[[torch_body]]\nname = \"hose bracket\"\n"
-                           "from_mm = [0, 0, 0]\nto_mm = [-150, 0, -250]\nradius_mm = 30\n\n"
-                           "[[torch_body]]\nname = \"body\"", 1)
-    assert text != default
-    path = tmp_path / "bracket.toml"
-    path.write_text(text, encoding="utf-8")
-    return cad2robot.load_cell(path=path)
+    """The default IRB 1400 cell with test_planner_collision's hose bracket on the torch."""
+    return cad2robot.load_cell(path=bracket_cell_file(tmp_path))
 
 
 def test_the_scene_measures_the_torch_against_the_forearm_as_numpy_does(tmp_path):
