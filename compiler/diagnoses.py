@@ -37,7 +37,7 @@ def name_gaps(failures, program, paths) -> list:
     A path is matched to a gap by the entities at its ends (their `Source`), so the paths of a weld
     split by restarts keep the gap of the drawn path."""
     at_entity = {}
-    for gap in getattr(program, "gaps", ()):
+    for gap in program.gaps:
         for source in gap.sources:
             at_entity.setdefault(source, gap)
     if not at_entity:
@@ -135,7 +135,7 @@ def _units_to_try(program, points, cell, shrink_only: bool = False):
     unitless drawing; for stated units only a smaller one, and only when the part as read is larger
     than the robot's whole reach (twice the reach across)."""
     unitless = program.units == "unitless"
-    read_mm = float(getattr(program, "mm_per_unit", 1.0))
+    read_mm = float(program.mm_per_unit)
     size_m = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0)))
     for factor in UNIT_FACTORS:
         probable = _UNITS.get(round(read_mm * factor, 6))
